@@ -1,0 +1,60 @@
+#pragma once
+/// Maneuver measures from a recorded trajectory (never from the model, so the same code
+/// serves sea-trial data). Definitions: docs/maneuvers.md.
+
+#include <optional>
+#include <vector>
+
+#include "shipman/core/state.hpp"
+
+namespace shipman {
+
+/// How an event between samples is dated.
+enum class EventLocation {
+  FirstSample,   ///< the first sample at which it is reached (the 1965 report's way)
+  Interpolated,  ///< located between samples on the cubic Hermite interpolant
+};
+
+/// Turning-circle parameters (the report's page 4). Lengths [m], times [s], angles [rad],
+/// speeds [m/s]; an event the run did not reach is empty.
+struct TurningParameters {
+  double rudder = 0;  ///< ordered angle [rad]
+  std::optional<double> advance_90, transfer_90, max_advance, tactical_diameter;
+  std::optional<double> time_90, time_180, max_transfer;
+  std::optional<double> steady_radius, steady_drift, steady_speed;
+};
+
+/// Parameters of a turn started at the trajectory's first sample. Transfer and maximum
+/// transfer keep their sign (port negative); the tactical diameter is |transfer at 180|.
+/// Maxima of advance and transfer are taken within the first 360 deg of heading change.
+/// The steady turn is the last sample.
+TurningParameters turning_parameters(const Trajectory& trajectory, double rudder,
+                                     EventLocation location);
+
+/// Zig-zag measures (ITTC usage, docs/maneuvers.md).
+struct ZigzagMeasures {
+  std::vector<double> overshoots;     ///< heading beyond psi_c after each reversal [rad]
+  std::vector<double> overshoot_times;///< when each extreme heading occurs [s]
+  std::vector<double> reach_times;    ///< order k to heading psi_c on the new side [s]
+  std::optional<double> period;       ///< execute 1 to execute 3: one full cycle [s]
+};
+/// `execute_times` are the rudder orders (the first at t = 0), `heading` psi_c [rad].
+ZigzagMeasures zigzag_measures(const Trajectory& trajectory,
+                               const std::vector<double>& execute_times, double heading,
+                               EventLocation location);
+
+/// One steady spiral point (the report's pages 9-10).
+struct SpiralPoint {
+  double rudder = 0;           ///< [rad]
+  double steady_yaw_rate = 0;  ///< [rad/s]
+  double time_to_steady = 0;   ///< from the order [s]
+  double speed = 0;            ///< total speed U [m/s]
+  double drift = 0;            ///< [rad]
+  std::optional<double> radius;///< U/|r| [m]; empty when r = 0
+  bool steady = false;         ///< false: the step ended before the motion was steady
+};
+/// The point at the end of a step [t_start, t_end].
+SpiralPoint spiral_point(const Trajectory& trajectory, double rudder, double t_start, double t_end,
+                         bool steady);
+
+}  // namespace shipman

@@ -1,0 +1,41 @@
+#pragma once
+/// Units. shipman computes internally in SI: metres, seconds, kilograms, newtons,
+/// radians. Feet, knots, degrees, horsepower and rpm exist only at the edges (ship file,
+/// report, CLI) and are converted with the constants of this header, nowhere else.
+/// The report's own constants (1 kn = 1.6878 ft/s, 1 hp = 550 ft lb/s) agree with these
+/// exact definitions to 6e-6; see docs/conventions.md.
+
+#include <numbers>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace shipman::units {
+
+inline constexpr double kPi = std::numbers::pi;
+inline constexpr double kFoot = 0.3048;                 ///< m
+inline constexpr double kKnot = 1852.0 / 3600.0;        ///< m/s
+inline constexpr double kPoundForce = 4.4482216152605;  ///< N
+inline constexpr double kSlug = kPoundForce / kFoot;    ///< kg (lbf s^2/ft)
+inline constexpr double kHorsepower = 550.0 * kFoot * kPoundForce;  ///< W (550 ft lbf/s)
+inline constexpr double kLongTon = 1016.0469088;        ///< kg
+inline constexpr double kDegree = kPi / 180.0;          ///< rad
+inline constexpr double kRpm = 1.0 / 60.0;              ///< rev/s
+
+constexpr double deg(double radians) { return radians / kDegree; }
+constexpr double rad(double degrees) { return degrees * kDegree; }
+
+/// Dimension of a quantity read from a file, for unit checking at the edges.
+enum class Dimension { Length, Speed, Power, Density, Mass, Time, Angle, AngularRate };
+
+/// Name of a dimension, for messages ("length", "speed", ...).
+std::string_view dimension_name(Dimension d);
+
+/// Factor that converts a value in `unit` to SI, or nothing when `unit` is not a known
+/// unit of dimension `d`. Known units are listed by `known_units(d)`.
+std::optional<double> to_si(Dimension d, std::string_view unit);
+
+/// Comma-separated list of the unit names accepted for `d`, for error messages.
+std::string known_units(Dimension d);
+
+}  // namespace shipman::units

@@ -1,0 +1,17 @@
+#pragma once
+/// results.json: every number of the prediction report (schema: docs/results.md).
+/// SI units and degrees; each key carries its unit as a suffix; missing values are null.
+
+#include <nlohmann/json.hpp>
+
+#include "shipman/prediction.hpp"
+
+namespace shipman {
+
+nlohmann::ordered_json results_json(const Prediction& p);
+
+/// One history row per sample: t_s, rudder_deg, advance_m, transfer_m, speed_kn,
+/// heading_deg, yaw_rate_deg_s, drift_deg.
+nlohmann::ordered_json history_json(const Trajectory& trajectory);
+
+}  // namespace shipman

@@ -1,0 +1,82 @@
+#pragma once
+/// The standard maneuvers (MODEL.md section 9) as rudder-order programs run on the
+/// simulator. Each returns the recorded trajectory and how the run ended; the measures
+/// (advance, overshoot ...) are computed from the trajectory by shipman/analysis.
+
+#include <array>
+#include <optional>
+#include <vector>
+
+#include "shipman/core/state.hpp"
+#include "shipman/maneuver/simulator.hpp"
+#include "shipman/model/abkowitz.hpp"
+
+namespace shipman {
+
+/// What every maneuver needs: the model, the steering gear and the integrator, and the
+/// initial condition of MODEL.md section 8 (straight course at u0, rudder at neutral).
+struct ManeuverContext {
+  const AbkowitzModel* model = nullptr;
+  SteeringGear gear;
+  IntegratorOptions integrator;
+  State initial;              ///< normally u = u0, v = r = 0
+  double initial_rudder = 0;  ///< [rad], normally the neutral angle
+};
+
+/// Turning circle: rudder ordered to `command` [rad] at t = 0 and held until the heading
+/// has changed by `heading_change` [rad] or `t_max` [s] has passed.
+struct TurningRun {
+  double command = 0;
+  Trajectory trajectory;
+  RunResult result;
+};
+TurningRun run_turning_circle(const ManeuverContext& ctx, double command, double heading_change,
+                              double t_max);
+
+/// Zig-zag delta/psi: `rudder` and `heading` are magnitudes [rad]; the first order is to
+/// `first_side` (+1 port, -1 starboard); runs for `duration` [s].
+struct ZigzagSpec {
+  double rudder = 0;
+  double heading = 0;
+  int first_side = -1;
+  double duration = 0;
+};
+struct ZigzagRun {
+  ZigzagSpec spec;
+  Trajectory trajectory;
+  std::vector<double> execute_times;  ///< rudder orders [s], the first at 0
+  std::vector<double> commands;       ///< the rudder ordered at each execute [rad]
+  RunResult result;
+};
+ZigzagRun run_zigzag(const ManeuverContext& ctx, const ZigzagSpec& spec);
+
+/// Spiral: rudder from DSM1 down to DSM4 and back in steps DSMD1..3 (MODEL.md section 9).
+/// A step is steady when, over the last `steady_window` seconds (after the rudder has
+/// reached its angle), the yaw rate changed by less than `yaw_rate_tolerance` and the
+/// total speed by less than `speed_tolerance` (docs/maneuvers.md).
+struct SpiralSpec {
+  std::array<double, 4> dsm{};   ///< DSM1..DSM4 [rad], decreasing
+  std::array<double, 3> dsmd{};  ///< DSMD1..DSMD3 [rad], > 0
+  std::optional<double> max_step_time;  ///< [s]; the report's 60/120 s sloped loop
+  double step_time_cap = 3600;          ///< [s] when no max_step_time: give up, not steady
+  double steady_window = 10;            ///< [s]
+  double yaw_rate_tolerance = 1e-4 * 3.141592653589793 / 180;  ///< [rad/s]
+  double speed_tolerance = 1e-4;        ///< [m/s]
+};
+/// The rudder angles of the spiral in the order executed.
+std::vector<double> spiral_rudder_sequence(const SpiralSpec& spec);
+
+struct SpiralStepRun {
+  double rudder = 0;   ///< ordered angle [rad]
+  double t_start = 0;  ///< time of the order [s]
+  double t_end = 0;    ///< time the step ended [s]
+  bool steady = false; ///< false: ended by max_step_time or the cap
+};
+struct SpiralRun {
+  Trajectory trajectory;
+  std::vector<SpiralStepRun> steps;
+  RunResult result;
+};
+SpiralRun run_spiral(const ManeuverContext& ctx, const SpiralSpec& spec);
+
+}  // namespace shipman

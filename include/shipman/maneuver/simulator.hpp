@@ -1,0 +1,75 @@
+#pragma once
+/// Time integration of the ship under a rudder schedule, with events.
+/// The model is const; only the simulator's state changes (Drake's Simulator/Context).
+
+#include <functional>
+#include <string>
+
+#include "shipman/core/state.hpp"
+#include "shipman/maneuver/rudder.hpp"
+#include "shipman/model/abkowitz.hpp"
+
+namespace shipman {
+
+enum class IntegratorKind {
+  Classic,   ///< the 1965 semi-implicit Euler step, dt = 1 s (integrate/classic_euler.hpp)
+  Adaptive,  ///< Dormand-Prince 5(4), error-controlled, dense output, located events
+};
+
+struct IntegratorOptions {
+  IntegratorKind kind = IntegratorKind::Adaptive;
+  double classic_step = 1.0;   ///< [s]
+  double rel_tol = 1e-9;       ///< adaptive: relative error tolerance per step
+  double abs_tol = 1e-9;       ///< adaptive: absolute tolerance (SI units of each state)
+  double max_step = 5.0;       ///< adaptive: largest step [s]
+};
+
+/// Why a run stopped. `Diverged` is a numerical failure: see RunResult::message.
+enum class RunStatus { EventReached, TimeLimit, ConditionMet, Diverged };
+
+struct RunResult {
+  RunStatus status = RunStatus::TimeLimit;
+  double t = 0;         ///< time at which the run stopped [s]
+  std::string message;  ///< for Diverged: time, state, likely cause
+  bool ok() const { return status != RunStatus::Diverged; }
+};
+
+/// g(t, x): an event happens when g goes from < 0 to >= 0 (a witness function).
+using Witness = std::function<double(double t, const State& x)>;
+/// Checked after each step; true stops the run (e.g. the motion is steady).
+using StopCondition = std::function<bool(const Trajectory& trajectory)>;
+
+class Simulator {
+ public:
+  Simulator(const AbkowitzModel& model, const SteeringGear& gear, const IntegratorOptions& options);
+
+  /// Starts at t = 0 in state `x0` with the rudder at rest at `rudder0` [rad].
+  void reset(const State& x0, double rudder0);
+  /// Orders the rudder to `command` [rad] now.
+  void order_rudder(double command);
+  /// Integrates until `t_end` [s], the witness event (located to 1e-9 s by the adaptive
+  /// integrator; at the first step where g >= 0 for the classic one), or `stop`.
+  RunResult run_until(double t_end, const Witness& witness = {}, const StopCondition& stop = {});
+
+  double time() const { return t_; }
+  const State& state() const { return x_; }
+  const RudderSchedule& rudder() const { return rudder_; }
+  const Trajectory& trajectory() const { return trajectory_; }
+  Trajectory take_trajectory() { return std::move(trajectory_); }
+
+ private:
+  void record();
+  std::string check_state() const;
+  RunResult run_classic(double t_end, const Witness& witness, const StopCondition& stop);
+  RunResult run_adaptive(double t_end, const Witness& witness, const StopCondition& stop);
+
+  const AbkowitzModel& model_;
+  SteeringGear gear_;
+  IntegratorOptions options_;
+  RudderSchedule rudder_;
+  double t_ = 0;
+  State x_;
+  Trajectory trajectory_;
+};
+
+}  // namespace shipman

@@ -1,0 +1,84 @@
+#pragma once
+/// Plain data describing a ship, as read from a ship file (docs/ship-file.md) and
+/// converted to SI. No behaviour here: the model, the propulsion fit and the maneuvers
+/// take these structs as input.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "shipman/model/coefficients.hpp"
+
+namespace shipman {
+
+/// Principal particulars (the report's page 1). Lengths [m], mass [kg].
+struct Particulars {
+  double length_between_perpendiculars = 0;  ///< L, used to non-dimensionalise [m]
+  std::optional<double> length_waterline;    ///< [m], printed only
+  std::optional<double> beam;                ///< moulded beam [m], printed only
+  std::optional<double> draft_forward;       ///< [m], printed only
+  std::optional<double> draft_aft;           ///< [m], printed only
+  std::optional<double> lcg;                 ///< from the origin, positive forward [m], printed only
+  std::optional<double> radius_of_gyration;  ///< [m], printed only
+  std::optional<double> displacement;        ///< [kg], printed only
+  int propeller_count = 1;
+  std::optional<double> propeller_diameter;  ///< D [m]; required for the X fit
+  std::optional<double> pitch_ratio;         ///< P/D at 0.7 R, printed only
+  std::optional<double> area_ratio;          ///< projected / disc area, printed only
+};
+
+/// How the engine responds to a change of speed during a maneuver (MODEL.md section 6.3).
+struct PowerPlant {
+  bool constant_rpm = false;     ///< n = n0 throughout
+  double torque_exponent = -1;   ///< TYPE: Q/Q0 = (n/n0)^TYPE; -1 turbine, 0 diesel
+};
+
+/// Open-water propeller curves at listed advance ratios J (strictly increasing).
+struct OpenWaterCurves {
+  std::vector<double> J, KT, KQ;
+};
+
+/// Resistance and propulsion data for the X-coefficient fit (MODEL.md section 6).
+struct PropulsionData {
+  std::vector<double> speeds;            ///< ship speeds of the EHP table [m/s], increasing
+  std::vector<double> effective_power;   ///< EHP at those speeds [W]
+  OpenWaterCurves open_water;
+  double wake_fraction = 0;              ///< w
+  double thrust_deduction = 0;           ///< t
+  double water_density = 0;              ///< rho [kg/m^3]
+  PowerPlant plant;
+};
+
+/// Steering gear (MODEL.md section 8).
+struct SteeringGear {
+  double rate = 0;       ///< rudder rate [rad/s], > 0
+  double time_lag = 0;   ///< delay between order and motion [s], >= 0
+  double max_angle = 0;  ///< largest rudder angle either side [rad], > 0
+};
+
+/// Which speed the model is made non-dimensional by (MODEL.md section 2).
+enum class SpeedScaling {
+  ForwardSpeed,  ///< u, as in 1965: v' = v/u, du' = (u-u0)/u
+  TotalSpeed,    ///< U = sqrt(u^2+v^2), as in later PMM sets: v' = v/U, du' = (u-u0)/U
+};
+
+/// Units in which the report prints (those of the ship file).
+struct DisplayUnits {
+  bool imperial = false;  ///< feet, pounds, knots; otherwise metres, newtons, knots
+};
+
+/// Everything about the ship and its model.
+struct ShipData {
+  std::string title;
+  std::string identification;
+  Particulars particulars;
+  double approach_speed = 0;                ///< u0 [m/s]
+  std::optional<PropulsionData> propulsion; ///< present: XU, XUU, XUUU, X0 are fitted
+  SteeringGear steering;
+  Coefficients coefficients;                ///< non-dimensional
+  SpeedScaling scaling = SpeedScaling::ForwardSpeed;
+  DisplayUnits display;
+  std::optional<double> iz_prime;           ///< Iz' (non-dim), informational
+};
+
+}  // namespace shipman

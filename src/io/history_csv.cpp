@@ -1,0 +1,20 @@
+#include "shipman/io/history_csv.hpp"
+
+#include <fmt/format.h>
+
+#include "shipman/core/units.hpp"
+
+namespace shipman {
+
+std::string history_csv(const Trajectory& trajectory) {
+  std::string out =
+      "t [s],rudder [deg],advance [m],transfer [m],speed [kn],heading [deg],yaw rate [deg/s],"
+      "drift [deg],u [m/s],v [m/s]\n";
+  for (const Sample& s : trajectory.samples())
+    fmt::format_to(std::back_inserter(out), "{},{},{},{},{},{},{},{},{},{}\n", s.t,
+                   units::deg(s.rudder), s.x.x0, s.x.y0, s.x.speed() / units::kKnot,
+                   units::deg(s.x.psi), units::deg(s.x.r), units::deg(s.x.drift()), s.x.u, s.x.v);
+  return out;
+}
+
+}  // namespace shipman

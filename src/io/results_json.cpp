@@ -1,0 +1,216 @@
+#include "shipman/io/results_json.hpp"
+
+#include <cmath>
+
+#include "shipman/core/units.hpp"
+
+namespace shipman {
+namespace {
+
+using nlohmann::ordered_json;
+using units::deg;
+
+ordered_json number(double v) { return std::isfinite(v) ? ordered_json(v) : ordered_json(nullptr); }
+ordered_json number(const std::optional<double>& v, double scale = 1.0) {
+  return v ? number(*v * scale) : ordered_json(nullptr);
+}
+ordered_json degrees(const std::optional<double>& v) {
+  return v ? number(deg(*v)) : ordered_json(nullptr);
+}
+ordered_json numbers(const std::vector<double>& v, double scale = 1.0) {
+  ordered_json a = ordered_json::array();
+  for (double x : v) a.push_back(number(x * scale));
+  return a;
+}
+
+std::string status_name(RunStatus s) {
+  switch (s) {
+    case RunStatus::EventReached: return "completed";
+    case RunStatus::TimeLimit: return "time_limit";
+    case RunStatus::ConditionMet: return "completed";
+    case RunStatus::Diverged: return "failed";
+  }
+  return "?";
+}
+
+ordered_json run_status(const RunResult& r) {
+  ordered_json j;
+  j["status"] = status_name(r.status);
+  if (!r.message.empty()) j["message"] = r.message;
+  return j;
+}
+
+}  // namespace
+
+ordered_json history_json(const Trajectory& trajectory) {
+  ordered_json rows = ordered_json::array();
+  for (const Sample& s : trajectory.samples()) {
+    ordered_json row;
+    row["t_s"] = number(s.t);
+    row["rudder_deg"] = number(deg(s.rudder));
+    row["advance_m"] = number(s.x.x0);
+    row["transfer_m"] = number(s.x.y0);
+    row["speed_kn"] = number(s.x.speed() / units::kKnot);
+    row["heading_deg"] = number(deg(s.x.psi));
+    row["yaw_rate_deg_s"] = number(deg(s.x.r));
+    row["drift_deg"] = number(deg(s.x.drift()));
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+ordered_json results_json(const Prediction& p) {
+  ordered_json j;
+  j["shipman_results_version"] = 1;
+  j["title"] = p.ship.title;
+  j["identification"] = p.ship.identification;
+  {
+    ordered_json o;
+    o["integrator"] = p.options.integrator.kind == IntegratorKind::Classic ? "classic" : "adaptive";
+    if (p.options.integrator.kind == IntegratorKind::Classic) {
+      o["step_s"] = p.options.integrator.classic_step;
+    } else {
+      o["rel_tol"] = p.options.integrator.rel_tol;
+      o["abs_tol"] = p.options.integrator.abs_tol;
+      o["max_step_s"] = p.options.integrator.max_step;
+    }
+    o["speed_scaling"] = p.ship.scaling == SpeedScaling::ForwardSpeed ? "forward_speed" : "total_speed";
+    o["open_water_interpolation"] = std::string(interpolation_name(p.options.interpolation));
+    o["initial_rudder_deg"] = number(deg(p.initial_rudder));
+    j["options"] = o;
+  }
+  {
+    ordered_json s;
+    s["length_between_perpendiculars_m"] = p.ship.particulars.length_between_perpendiculars;
+    s["approach_speed_m_s"] = p.ship.approach_speed;
+    s["approach_speed_kn"] = p.ship.approach_speed / units::kKnot;
+    s["rudder_rate_deg_s"] = deg(p.ship.steering.rate);
+    s["rudder_time_lag_s"] = p.ship.steering.time_lag;
+    s["max_rudder_deg"] = deg(p.ship.steering.max_angle);
+    j["ship"] = s;
+  }
+  if (p.xfit) {
+    const XFitResult& x = *p.xfit;
+    ordered_json f;
+    f["XU"] = x.XU;
+    f["XUU"] = x.XUU;
+    f["XUUU"] = x.XUUU;
+    f["X0"] = x.X0;
+    f["n0_rpm"] = x.n0 * 60;
+    f["J0"] = x.J0;
+    f["interpolation"] = std::string(interpolation_name(x.interpolation));
+    ordered_json rows = ordered_json::array();
+    for (const XFitRow& r : x.rows) {
+      ordered_json row;
+      row["speed_kn"] = r.speed / units::kKnot;
+      row["ehp_kW"] = r.effective_power / 1000.0;
+      row["resistance_N"] = r.resistance;
+      row["thrust_N"] = r.thrust;
+      row["torque_Nm"] = r.torque;
+      row["rpm"] = r.revolutions * 60;
+      row["J"] = r.advance_ratio;
+      row["x_force_N"] = r.x_force;
+      row["du"] = r.du;
+      row["x_prime"] = r.x_prime;
+      row["x_prime_faired"] = r.x_prime_faired;
+      rows.push_back(std::move(row));
+    }
+    f["rows"] = rows;
+    j["xfit"] = f;
+  } else {
+    j["xfit"] = nullptr;
+  }
+  {
+    ordered_json c;
+    for (std::size_t i = 0; i < kCoefficientCount; ++i)
+      c[std::string(coefficient_name(static_cast<Coef>(i)))] = p.coefficients.value[i];
+    j["coefficients"] = c;
+  }
+  {
+    const Stability& s = p.stability;
+    ordered_json o;
+    o["C"] = number(s.C);
+    o["sigma1"] = number(s.sigma1);
+    o["sigma2"] = number(s.sigma2);
+    o["sigma3"] = number(s.sigma3);
+    if (s.complex_roots) o["sigma12_imag"] = number(s.sigma_imag);
+    o["r_delta_slope_deg_s_per_deg"] = number(s.r_delta_slope);
+    o["neutral_rudder_deg"] = number(deg(s.neutral_rudder));
+    o["stable"] = s.stable();
+    j["stability"] = o;
+  }
+  {
+    ordered_json rows = ordered_json::array();
+    for (const TurningResult& t : p.turning_parameters) {
+      const TurningParameters& q = t.parameters;
+      ordered_json row;
+      row["rudder_deg"] = number(deg(q.rudder));
+      row["advance_90_m"] = number(q.advance_90);
+      row["transfer_90_m"] = number(q.transfer_90);
+      row["max_advance_m"] = number(q.max_advance);
+      row["tactical_diameter_m"] = number(q.tactical_diameter);
+      row["time_90_s"] = number(q.time_90);
+      row["time_180_s"] = number(q.time_180);
+      row["max_transfer_m"] = number(q.max_transfer);
+      row["steady_radius_m"] = number(q.steady_radius);
+      row["steady_drift_deg"] = degrees(q.steady_drift);
+      row["steady_speed_kn"] = number(q.steady_speed, 1.0 / units::kKnot);
+      row["run"] = run_status(t.run.result);
+      rows.push_back(std::move(row));
+    }
+    j["turning_parameters"] = rows;
+  }
+  {
+    ordered_json circles = ordered_json::array();
+    for (const TurningResult& t : p.turning_circles) {
+      ordered_json c;
+      c["rudder_deg"] = number(deg(t.run.command));
+      c["run"] = run_status(t.run.result);
+      c["history"] = history_json(t.run.trajectory);
+      circles.push_back(std::move(c));
+    }
+    j["turning_circles"] = circles;
+  }
+  {
+    ordered_json zz = ordered_json::array();
+    for (const ZigzagResult& z : p.zigzags) {
+      ordered_json o;
+      o["rudder_deg"] = number(deg(z.run.spec.rudder));
+      o["heading_deg"] = number(deg(z.run.spec.heading));
+      o["first_rudder_deg"] = number(deg(z.run.spec.first_side * z.run.spec.rudder));
+      o["overshoots_deg"] = numbers(z.measures.overshoots, 1.0 / units::kDegree);
+      o["overshoot_times_s"] = numbers(z.measures.overshoot_times);
+      o["execute_times_s"] = numbers(z.run.execute_times);
+      o["reach_times_s"] = numbers(z.measures.reach_times);
+      o["period_s"] = number(z.measures.period);
+      o["run"] = run_status(z.run.result);
+      o["history"] = history_json(z.run.trajectory);
+      zz.push_back(std::move(o));
+    }
+    j["zigzags"] = zz;
+  }
+  if (p.spiral) {
+    ordered_json steps = ordered_json::array();
+    for (const SpiralPoint& s : p.spiral->points) {
+      ordered_json row;
+      row["rudder_deg"] = number(deg(s.rudder));
+      row["steady_yaw_rate_deg_s"] = number(deg(s.steady_yaw_rate));
+      row["time_to_steady_s"] = number(s.time_to_steady);
+      row["speed_kn"] = number(s.speed / units::kKnot);
+      row["drift_deg"] = number(deg(s.drift));
+      row["radius_m"] = number(s.radius);
+      row["steady"] = s.steady;
+      steps.push_back(std::move(row));
+    }
+    ordered_json s;
+    s["steps"] = steps;
+    s["run"] = run_status(p.spiral->run.result);
+    j["spiral"] = s;
+  } else {
+    j["spiral"] = nullptr;
+  }
+  j["warnings"] = p.warnings;
+  return j;
+}
+
+}  // namespace shipman

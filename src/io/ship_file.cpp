@@ -1,0 +1,597 @@
+#include "shipman/io/ship_file.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <toml++/toml.h>
+
+#include "shipman/core/errors.hpp"
+#include "shipman/core/units.hpp"
+
+namespace shipman {
+namespace {
+
+using units::Dimension;
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
+                        std::tolower(static_cast<unsigned char>(b[j - 1]));
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (same ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string suggestion(std::string_view key, const std::vector<std::string>& known) {
+  std::string best;
+  std::size_t best_d = std::max<std::size_t>(3, key.size() / 3) + 1;
+  for (const auto& k : known) {
+    const std::size_t d = edit_distance(key, k);
+    if (d < best_d) {
+      best_d = d;
+      best = k;
+    }
+  }
+  return best.empty() ? std::string() : fmt::format(" (did you mean \"{}\"?)", best);
+}
+
+std::string type_name(const toml::node& n) {
+  if (n.is_string()) return fmt::format("the string \"{}\"", n.value<std::string>().value_or(""));
+  if (n.is_integer()) return fmt::format("the integer {}", n.value<int64_t>().value_or(0));
+  if (n.is_floating_point()) return fmt::format("the number {}", n.value<double>().value_or(0));
+  if (n.is_boolean()) return n.value<bool>().value_or(false) ? "true" : "false";
+  if (n.is_array()) return "an array";
+  if (n.is_table()) return "a table";
+  return "a date or time";
+}
+
+int line_of(const toml::node& n) { return static_cast<int>(n.source().begin.line); }
+
+/// Collects problems for one file.
+class Diagnostics {
+ public:
+  explicit Diagnostics(std::string file) : file_(std::move(file)) {}
+  void error(int line, std::string key, std::string message) {
+    problems_.push_back({file_, line, std::move(key), std::move(message)});
+  }
+  void warn(int line, const std::string& key, const std::string& message) {
+    warnings_.push_back(format_problem({file_, line, key, message}));
+  }
+  bool ok() const { return problems_.empty(); }
+  void throw_if_any() {
+    if (!problems_.empty()) throw InputError(problems_);
+  }
+  const std::string& file() const { return file_; }
+  std::vector<std::string> warnings_;
+
+ private:
+  std::string file_;
+  std::vector<InputProblem> problems_;
+};
+
+/// Reads the keys of one table, remembering which were asked for, so that `finish`
+/// reports every other key as unknown (with the nearest known key).
+class Section {
+ public:
+  Section(Diagnostics& d, const toml::table* table, std::string name, int line)
+      : d_(d), table_(table), name_(std::move(name)), line_(line) {}
+
+  bool present() const { return table_ != nullptr; }
+  int line() const { return line_; }
+  std::string key(std::string_view k) const { return name_.empty() ? std::string(k) : name_ + "." + std::string(k); }
+
+  const toml::node* node(std::string_view k, bool required, std::string_view expected) {
+    known_.emplace_back(k);
+    const toml::node* n = table_ ? table_->get(k) : nullptr;
+    if (!n && required)
+      d_.error(line_, key(k), fmt::format("missing; expected {}", expected));
+    return n;
+  }
+
+  std::optional<double> number(std::string_view k, bool required, std::string_view expected = "a number") {
+    const toml::node* n = node(k, required, expected);
+    if (!n) return std::nullopt;
+    if (!n->is_number()) {
+      d_.error(line_of(*n), key(k), fmt::format("expected {}, found {}", expected, type_name(*n)));
+      return std::nullopt;
+    }
+    const double v = n->value<double>().value();
+    if (!std::isfinite(v)) {
+      d_.error(line_of(*n), key(k), fmt::format("expected a finite number, found {}", v));
+      return std::nullopt;
+    }
+    return v;
+  }
+
+  std::optional<std::string> string(std::string_view k, bool required, std::string_view expected = "a string") {
+    const toml::node* n = node(k, required, expected);
+    if (!n) return std::nullopt;
+    if (!n->is_string()) {
+      d_.error(line_of(*n), key(k), fmt::format("expected {}, found {}", expected, type_name(*n)));
+      return std::nullopt;
+    }
+    return n->value<std::string>();
+  }
+
+  /// One of `choices`.
+  std::optional<std::string> choice(std::string_view k, bool required, const std::vector<std::string>& choices) {
+    std::string expected = "one of";
+    for (const auto& c : choices) expected += " \"" + c + "\"";
+    const auto s = string(k, required, expected);
+    if (!s) return std::nullopt;
+    if (std::find(choices.begin(), choices.end(), *s) == choices.end()) {
+      d_.error(line_of(*table_->get(k)), key(k),
+               fmt::format("expected {}, found \"{}\"{}", expected, *s, suggestion(*s, choices)));
+      return std::nullopt;
+    }
+    return s;
+  }
+
+  /// A quantity written as "VALUE UNIT", e.g. "528.0 ft"; returned in SI.
+  std::optional<double> quantity(std::string_view k, Dimension dim, bool required) {
+    const std::string expected =
+        fmt::format("a {} written as \"VALUE UNIT\" with UNIT one of {}", units::dimension_name(dim),
+                    units::known_units(dim));
+    const toml::node* n = node(k, required, expected);
+    if (!n) return std::nullopt;
+    if (!n->is_string()) {
+      d_.error(line_of(*n), key(k),
+               fmt::format("expected {}, found {}{}", expected, type_name(*n),
+                           n->is_number() ? " (the unit is missing)" : ""));
+      return std::nullopt;
+    }
+    const std::string text = *n->value<std::string>();
+    std::istringstream in(text);
+    double value = 0;
+    std::string unit, rest;
+    if (!(in >> value)) {
+      d_.error(line_of(*n), key(k), fmt::format("expected {}, found \"{}\" (no number)", expected, text));
+      return std::nullopt;
+    }
+    in >> unit >> rest;
+    if (!std::isfinite(value)) {
+      d_.error(line_of(*n), key(k), fmt::format("expected a finite value, found \"{}\"", text));
+      return std::nullopt;
+    }
+    if (unit.empty() || !rest.empty()) {
+      d_.error(line_of(*n), key(k),
+               fmt::format("expected {}, found \"{}\"{}", expected, text, unit.empty() ? " (the unit is missing)" : ""));
+      return std::nullopt;
+    }
+    const auto factor = units::to_si(dim, unit);
+    if (!factor) {
+      d_.error(line_of(*n), key(k),
+               fmt::format("unknown {} unit \"{}\"; expected one of {}", units::dimension_name(dim), unit,
+                           units::known_units(dim)));
+      return std::nullopt;
+    }
+    return value * *factor;
+  }
+
+  /// An array of finite numbers.
+  std::optional<std::vector<double>> numbers(std::string_view k, bool required) {
+    const toml::node* n = node(k, required, "an array of numbers");
+    if (!n) return std::nullopt;
+    const toml::array* a = n->as_array();
+    if (!a) {
+      d_.error(line_of(*n), key(k), fmt::format("expected an array of numbers, found {}", type_name(*n)));
+      return std::nullopt;
+    }
+    std::vector<double> out;
+    bool good = true;
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      const toml::node& e = *a->get(i);
+      const auto v = e.value<double>();
+      if (!e.is_number() || !v || !std::isfinite(*v)) {
+        d_.error(line_of(e), fmt::format("{}[{}]", key(k), i),
+                 fmt::format("expected a finite number, found {}", type_name(e)));
+        good = false;
+        continue;
+      }
+      out.push_back(*v);
+    }
+    if (!good) return std::nullopt;
+    return out;
+  }
+
+  /// Reports the keys of the table that nobody asked for.
+  void finish() {
+    if (!table_) return;
+    for (auto&& [k, n] : *table_) {
+      if (std::find(known_.begin(), known_.end(), k.str()) != known_.end()) continue;
+      d_.error(static_cast<int>(k.source().begin.line), key(k.str()),
+               fmt::format("unknown key{}", suggestion(k.str(), known_)));
+    }
+  }
+
+  /// Marks `k` as known without reading it (read elsewhere).
+  void allow(std::string_view k) { known_.emplace_back(k); }
+
+ private:
+  Diagnostics& d_;
+  const toml::table* table_;
+  std::string name_;
+  int line_;
+  std::vector<std::string> known_;
+};
+
+Section section(Diagnostics& d, Section& parent, const toml::table& root, std::string_view name,
+                bool required) {
+  parent.allow(name);
+  const toml::node* n = root.get(name);
+  if (!n) {
+    if (required) d.error(0, std::string(name), "missing section [" + std::string(name) + "]");
+    return Section(d, nullptr, std::string(name), 0);
+  }
+  if (!n->is_table()) {
+    d.error(line_of(*n), std::string(name), fmt::format("expected a table [{}], found {}", name, type_name(*n)));
+    return Section(d, nullptr, std::string(name), line_of(*n));
+  }
+  return Section(d, n->as_table(), std::string(name), line_of(*n));
+}
+
+void require_positive(Diagnostics& d, const Section& s, std::string_view k, const std::optional<double>& v,
+                      std::string_view unit_note = "") {
+  if (v && !(*v > 0))
+    d.error(s.line(), s.key(k), fmt::format("must be positive{}, found {}", unit_note, *v));
+}
+
+void check_increasing(Diagnostics& d, const Section& s, std::string_view k, const std::vector<double>& v) {
+  for (std::size_t i = 1; i < v.size(); ++i)
+    if (!(v[i] > v[i - 1])) {
+      d.error(s.line(), fmt::format("{}[{}]", s.key(k), i),
+              fmt::format("values must be strictly increasing, found {} after {}", v[i], v[i - 1]));
+      return;
+    }
+}
+
+std::vector<std::string> coefficient_names() {
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < kCoefficientCount; ++i)
+    names.emplace_back(coefficient_name(static_cast<Coef>(i)));
+  return names;
+}
+
+ShipFile parse(const toml::table& root, Diagnostics& d) {
+  ShipFile out;
+  ShipData& ship = out.ship;
+  Section top(d, &root, "", 1);
+
+  // [ship]
+  {
+    Section s = section(d, top, root, "ship", true);
+    ship.title = s.string("title", true).value_or("");
+    ship.identification = s.string("identification", false).value_or("");
+    const auto units = s.choice("report_units", false, {"imperial", "si"});
+    ship.display.imperial = units.value_or("si") == "imperial";
+    s.finish();
+  }
+  // [particulars]
+  auto& pp = ship.particulars;
+  std::optional<double> rho;
+  {
+    Section s = section(d, top, root, "particulars", true);
+    const auto lbp = s.quantity("length_between_perpendiculars", Dimension::Length, true);
+    require_positive(d, s, "length_between_perpendiculars", lbp);
+    pp.length_between_perpendiculars = lbp.value_or(0);
+    pp.length_waterline = s.quantity("length_waterline", Dimension::Length, false);
+    pp.beam = s.quantity("beam", Dimension::Length, false);
+    pp.draft_forward = s.quantity("draft_forward", Dimension::Length, false);
+    pp.draft_aft = s.quantity("draft_aft", Dimension::Length, false);
+    pp.lcg = s.quantity("lcg", Dimension::Length, false);
+    pp.radius_of_gyration = s.quantity("radius_of_gyration", Dimension::Length, false);
+    pp.displacement = s.quantity("displacement", Dimension::Mass, false);
+    for (auto [k, v] : {std::pair{"length_waterline", pp.length_waterline}, {"beam", pp.beam},
+                        {"draft_forward", pp.draft_forward}, {"draft_aft", pp.draft_aft},
+                        {"radius_of_gyration", pp.radius_of_gyration}, {"displacement", pp.displacement}})
+      require_positive(d, s, k, v);
+    rho = s.quantity("water_density", Dimension::Density, false);
+    require_positive(d, s, "water_density", rho);
+    s.finish();
+  }
+  // [propeller]
+  std::optional<double> wake, thrust_deduction;
+  {
+    Section s = section(d, top, root, "propeller", false);
+    if (auto c = s.number("count", false, "a whole number >= 1")) {
+      if (*c < 1 || std::floor(*c) != *c) d.error(s.line(), s.key("count"), fmt::format("expected a whole number >= 1, found {}", *c));
+      pp.propeller_count = static_cast<int>(*c);
+    }
+    pp.propeller_diameter = s.quantity("diameter", Dimension::Length, false);
+    require_positive(d, s, "diameter", pp.propeller_diameter);
+    pp.pitch_ratio = s.number("pitch_ratio", false);
+    pp.area_ratio = s.number("area_ratio", false);
+    wake = s.number("wake_fraction", false);
+    thrust_deduction = s.number("thrust_deduction", false);
+    if (wake && !(*wake >= 0 && *wake < 1))
+      d.error(s.line(), s.key("wake_fraction"), fmt::format("must be in [0, 1), found {}", *wake));
+    if (thrust_deduction && !(*thrust_deduction >= 0 && *thrust_deduction < 1))
+      d.error(s.line(), s.key("thrust_deduction"), fmt::format("must be in [0, 1), found {}", *thrust_deduction));
+    s.finish();
+  }
+  // [approach]
+  {
+    Section s = section(d, top, root, "approach", true);
+    const auto u0 = s.quantity("speed", Dimension::Speed, true);
+    require_positive(d, s, "speed", u0);
+    ship.approach_speed = u0.value_or(0);
+    s.finish();
+  }
+  // [steering]
+  {
+    Section s = section(d, top, root, "steering", true);
+    const auto rate = s.quantity("rate", Dimension::AngularRate, true);
+    const auto lag = s.quantity("time_lag", Dimension::Time, false);
+    const auto max_angle = s.quantity("max_angle", Dimension::Angle, true);
+    require_positive(d, s, "rate", rate);
+    require_positive(d, s, "max_angle", max_angle);
+    if (lag && *lag < 0) d.error(s.line(), s.key("time_lag"), fmt::format("must be >= 0 s, found {}", *lag));
+    if (max_angle && *max_angle > units::rad(90))
+      d.error(s.line(), s.key("max_angle"), fmt::format("must be at most 90 deg, found {:.1f} deg", units::deg(*max_angle)));
+    ship.steering = {rate.value_or(1), lag.value_or(0), max_angle.value_or(1)};
+    s.finish();
+  }
+  // [model]
+  double scale = 1.0;
+  {
+    Section s = section(d, top, root, "model", false);
+    const auto scaling = s.choice("speed_scaling", false, {"forward_speed", "total_speed"});
+    ship.scaling = scaling.value_or("forward_speed") == "total_speed" ? SpeedScaling::TotalSpeed
+                                                                      : SpeedScaling::ForwardSpeed;
+    if (auto sc = s.number("coefficient_scale", false)) {
+      if (!(*sc > 0)) d.error(s.line(), s.key("coefficient_scale"), fmt::format("must be positive, found {}", *sc));
+      else scale = *sc;
+    }
+    if (auto iz = s.number("iz_prime", false)) ship.iz_prime = *iz;
+    s.finish();
+  }
+  if (ship.iz_prime) *ship.iz_prime *= scale;
+  // [coefficients]
+  std::set<Coef> given;
+  {
+    Section s = section(d, top, root, "coefficients", true);
+    const auto names = coefficient_names();
+    for (const auto& name : names) {
+      if (auto v = s.number(name, false)) {
+        ship.coefficients[*coefficient_from_name(name)] = *v * scale;
+        given.insert(*coefficient_from_name(name));
+      }
+    }
+    s.finish();
+    if (s.present()) {
+      for (const Coef c : {Coef::XUDOT, Coef::YVDOT, Coef::NRDOT})
+        if (!given.count(c))
+          d.error(s.line(), s.key(coefficient_name(c)), "missing; the mass matrix needs it (a positive number)");
+      const auto& c = ship.coefficients;
+      if (given.count(Coef::XUDOT) && !(c[Coef::XUDOT] > 0))
+        d.error(s.line(), s.key("XUDOT"), fmt::format("XUDOT = m' - Xudot' must be positive, found {}", c[Coef::XUDOT] / scale));
+      const double det = c[Coef::YVDOT] * c[Coef::NRDOT] - c[Coef::YRDOT] * c[Coef::NVDOT];
+      if (given.count(Coef::YVDOT) && given.count(Coef::NRDOT) && !(det > 0 && c[Coef::YVDOT] > 0))
+        d.error(s.line(), s.key("YVDOT"),
+                fmt::format("the sway-yaw mass matrix must be positive definite: YVDOT NRDOT - YRDOT NVDOT "
+                            "= {:.6g} (in the file's scale squared), YVDOT = {}",
+                            det / (scale * scale), c[Coef::YVDOT] / scale));
+    }
+  }
+  // [resistance], [open_water], [power_plant]: the X-coefficient fit.
+  {
+    Section res = section(d, top, root, "resistance", false);
+    Section ow = section(d, top, root, "open_water", false);
+    Section plant = section(d, top, root, "power_plant", false);
+    if (res.present()) {
+      PropulsionData prop;
+      const auto su = res.choice("speed_unit", true, {"kn", "m/s", "ft/s"});
+      const auto pu = res.choice("power_unit", true, {"hp", "kW", "W"});
+      auto speeds = res.numbers("speed", true);
+      auto power = res.numbers("effective_power", true);
+      if (speeds && power) {
+        if (speeds->size() != power->size())
+          d.error(res.line(), res.key("effective_power"),
+                  fmt::format("expected as many values as resistance.speed ({}), found {}", speeds->size(), power->size()));
+        if (speeds->size() < 4)
+          d.error(res.line(), res.key("speed"),
+                  fmt::format("the cubic fit with a constant term needs at least 4 speeds, found {}", speeds->size()));
+        check_increasing(d, res, "speed", *speeds);
+        for (std::size_t i = 0; i < speeds->size(); ++i)
+          if (!((*speeds)[i] > 0)) {
+            d.error(res.line(), fmt::format("{}[{}]", res.key("speed"), i), fmt::format("must be positive, found {}", (*speeds)[i]));
+            break;
+          }
+        for (std::size_t i = 0; i < power->size(); ++i)
+          if (!((*power)[i] > 0)) {
+            d.error(res.line(), fmt::format("{}[{}]", res.key("effective_power"), i), fmt::format("must be positive, found {}", (*power)[i]));
+            break;
+          }
+        const double sf = su ? *units::to_si(Dimension::Speed, *su) : 1.0;
+        const double pf = pu ? *units::to_si(Dimension::Power, *pu) : 1.0;
+        for (double& v : *speeds) v *= sf;
+        for (double& v : *power) v *= pf;
+        prop.speeds = *speeds;
+        prop.effective_power = *power;
+        if (ship.approach_speed > 0 && !speeds->empty() &&
+            (ship.approach_speed < speeds->front() * (1 - 1e-9) || ship.approach_speed > speeds->back() * (1 + 1e-9)))
+          d.error(res.line(), res.key("speed"),
+                  fmt::format("the EHP table ({:.3g} to {:.3g} m/s) must include the approach speed {:.3g} m/s",
+                              speeds->front(), speeds->back(), ship.approach_speed));
+      }
+      res.finish();
+      if (!ow.present()) d.error(0, "open_water", "missing section [open_water]; the X fit from [resistance] needs the propeller's KT and KQ");
+      auto J = ow.numbers("J", true), KT = ow.numbers("KT", true), KQ = ow.numbers("KQ", true);
+      const auto method = ow.choice("interpolation", false, {"quartic-in-J2", "linear", "lagrange3", "lagrange4", "natural-spline"});
+      if (method) {
+        for (auto m : {Interpolation::QuarticInJ2, Interpolation::Linear, Interpolation::Lagrange3,
+                       Interpolation::Lagrange4, Interpolation::NaturalSpline})
+          if (interpolation_name(m) == *method) out.interpolation = m;
+      }
+      if (J && KT && KQ) {
+        if (KT->size() != J->size() || KQ->size() != J->size())
+          d.error(ow.line(), ow.key("KT"), fmt::format("J, KT and KQ must have the same length, found {}, {}, {}", J->size(), KT->size(), KQ->size()));
+        const std::size_t need = out.interpolation.value_or(Interpolation::QuarticInJ2) == Interpolation::QuarticInJ2 ? 5
+                               : out.interpolation == Interpolation::Lagrange4 ? 4 : out.interpolation == Interpolation::Lagrange3 ? 3 : 2;
+        if (J->size() < need)
+          d.error(ow.line(), ow.key("J"), fmt::format("the {} interpolation needs at least {} points, found {}",
+                                                      interpolation_name(out.interpolation.value_or(Interpolation::QuarticInJ2)), need, J->size()));
+        check_increasing(d, ow, "J", *J);
+        if (!J->empty() && !(J->front() > 0)) d.error(ow.line(), ow.key("J"), fmt::format("advance ratios must be positive, found {}", J->front()));
+        prop.open_water = {*J, *KT, *KQ};
+      }
+      ow.finish();
+      const auto law = plant.choice("law", true, {"constant_rpm", "turbine", "diesel", "torque_exponent"});
+      const auto exponent = plant.number("torque_exponent", false);
+      if (law == "constant_rpm") prop.plant.constant_rpm = true;
+      else if (law == "turbine") prop.plant.torque_exponent = -1;
+      else if (law == "diesel") prop.plant.torque_exponent = 0;
+      else if (law == "torque_exponent") {
+        if (!exponent) d.error(plant.line(), plant.key("torque_exponent"), "missing; law = \"torque_exponent\" needs the exponent TYPE (a number)");
+        else if (*exponent < -5) prop.plant.constant_rpm = true;  // the report's convention
+        else prop.plant.torque_exponent = *exponent;
+      }
+      if (exponent && law && *law != "torque_exponent")
+        d.error(plant.line(), plant.key("torque_exponent"), fmt::format("only allowed with law = \"torque_exponent\", found law = \"{}\"", *law));
+      plant.finish();
+      if (!pp.propeller_diameter) d.error(0, "propeller.diameter", "missing; the X fit from [resistance] needs the propeller diameter");
+      if (!wake) d.error(0, "propeller.wake_fraction", "missing; the X fit from [resistance] needs the wake fraction w");
+      if (!thrust_deduction) d.error(0, "propeller.thrust_deduction", "missing; the X fit from [resistance] needs the thrust deduction t");
+      if (!rho) d.error(0, "particulars.water_density", "missing; the X fit from [resistance] needs the water density");
+      prop.wake_fraction = wake.value_or(0);
+      prop.thrust_deduction = thrust_deduction.value_or(0);
+      prop.water_density = rho.value_or(1);
+      for (const Coef c : {Coef::X0, Coef::XU, Coef::XUU, Coef::XUUU})
+        if (given.count(c))
+          d.error(0, std::string("coefficients.") + std::string(coefficient_name(c)),
+                  "given, but the X coefficients are fitted from [resistance] and [open_water]; remove one of the two");
+      ship.propulsion = prop;
+    } else {
+      if (ow.present()) d.error(ow.line(), "open_water", "given without [resistance]; the X fit needs both");
+      if (plant.present()) d.error(plant.line(), "power_plant", "given without [resistance]; the X fit needs it");
+      if (!given.count(Coef::XU))
+        d.warn(0, "coefficients.XU", "not given and no [resistance] table to fit it from: the surge has no speed damping");
+    }
+  }
+  // [maneuvers]
+  {
+    Section s = section(d, top, root, "maneuvers", false);
+    out.maneuvers_given = s.present();
+    PredictionSpec spec = out.maneuvers_given ? PredictionSpec{} : standard_1965_spec();
+    const double max_deg = units::deg(ship.steering.max_angle);
+    auto check_angle = [&](const std::string& key, double deg) {
+      if (std::abs(deg) > max_deg + 1e-9)
+        d.error(s.line(), key, fmt::format("rudder angle {} deg exceeds steering.max_angle ({} deg)", deg, max_deg));
+    };
+    if (auto v = s.numbers("turning_parameter_rudder_deg", false)) {
+      for (std::size_t i = 0; i < v->size(); ++i) {
+        if (!((*v)[i] > 0)) d.error(s.line(), fmt::format("{}[{}]", s.key("turning_parameter_rudder_deg"), i),
+                                    fmt::format("expected a positive magnitude (each is run to port and starboard), found {}", (*v)[i]));
+        check_angle(s.key("turning_parameter_rudder_deg"), (*v)[i]);
+        spec.turning_parameter_rudders.push_back(units::rad((*v)[i]));
+      }
+    }
+    if (auto v = s.numbers("turning_circle_rudder_deg", false)) {
+      for (double a : *v) {
+        if (a == 0) d.error(s.line(), s.key("turning_circle_rudder_deg"), "a turning circle needs a non-zero rudder angle");
+        check_angle(s.key("turning_circle_rudder_deg"), a);
+        spec.turning_circle_rudders.push_back(units::rad(a));
+      }
+    }
+    if (auto h = s.number("turning_heading_change_deg", false)) {
+      if (!(*h >= 180)) d.error(s.line(), s.key("turning_heading_change_deg"), fmt::format("must be at least 180 deg (the tactical diameter), found {}", *h));
+      else spec.turning_heading_change = units::rad(*h);
+    }
+    s.allow("zigzag");
+    s.allow("spiral");
+    if (const toml::node* zn = s.present() ? root["maneuvers"].as_table()->get("zigzag") : nullptr) {
+      const toml::array* arr = zn->as_array();
+      if (!arr || !arr->is_array_of_tables()) {
+        d.error(line_of(*zn), "maneuvers.zigzag", "expected [[maneuvers.zigzag]] tables");
+      } else {
+        for (std::size_t i = 0; i < arr->size(); ++i) {
+          Section z(d, arr->get(i)->as_table(), fmt::format("maneuvers.zigzag[{}]", i), line_of(*arr->get(i)));
+          ZigzagSpec spec_z;
+          const auto rud = z.number("rudder_deg", true), hdg = z.number("heading_deg", true);
+          const auto first = z.choice("first", false, {"starboard", "port"});
+          const auto dur = z.number("duration_s", false);
+          if (rud && !(*rud > 0)) d.error(z.line(), z.key("rudder_deg"), fmt::format("must be positive, found {}", *rud));
+          if (rud) check_angle(z.key("rudder_deg"), *rud);
+          if (hdg && !(*hdg > 0)) d.error(z.line(), z.key("heading_deg"), fmt::format("must be positive, found {}", *hdg));
+          if (dur && !(*dur > 0)) d.error(z.line(), z.key("duration_s"), fmt::format("must be positive, found {}", *dur));
+          spec_z.rudder = units::rad(rud.value_or(0));
+          spec_z.heading = units::rad(hdg.value_or(0));
+          spec_z.first_side = first.value_or("starboard") == "port" ? 1 : -1;
+          spec_z.duration = dur.value_or(550);
+          spec.zigzags.push_back(spec_z);
+          z.finish();
+        }
+      }
+    }
+    if (const toml::node* sn = s.present() ? root["maneuvers"].as_table()->get("spiral") : nullptr) {
+      Section sp(d, sn->as_table(), "maneuvers.spiral", line_of(*sn));
+      if (!sn->is_table()) d.error(line_of(*sn), "maneuvers.spiral", "expected a table [maneuvers.spiral]");
+      SpiralSpec spiral;
+      const auto dsm = sp.numbers("dsm_deg", true), dsmd = sp.numbers("dsmd_deg", true);
+      if (dsm && dsm->size() != 4) d.error(sp.line(), sp.key("dsm_deg"), fmt::format("expected 4 angles DSM1..DSM4, found {}", dsm->size()));
+      if (dsmd && dsmd->size() != 3) d.error(sp.line(), sp.key("dsmd_deg"), fmt::format("expected 3 steps DSMD1..DSMD3, found {}", dsmd->size()));
+      if (dsm && dsm->size() == 4) {
+        for (std::size_t i = 0; i < 4; ++i) {
+          check_angle(sp.key("dsm_deg"), (*dsm)[i]);
+          spiral.dsm[i] = units::rad((*dsm)[i]);
+          if (i > 0 && !((*dsm)[i] < (*dsm)[i - 1]))
+            d.error(sp.line(), sp.key("dsm_deg"), "DSM1..DSM4 must decrease");
+        }
+      }
+      if (dsmd && dsmd->size() == 3)
+        for (std::size_t i = 0; i < 3; ++i) {
+          if (!((*dsmd)[i] > 0)) d.error(sp.line(), sp.key("dsmd_deg"), fmt::format("steps must be positive, found {}", (*dsmd)[i]));
+          spiral.dsmd[i] = units::rad((*dsmd)[i]);
+        }
+      if (auto m = sp.number("max_step_time_s", false)) {
+        if (!(*m > 0)) d.error(sp.line(), sp.key("max_step_time_s"), fmt::format("must be positive, found {}", *m));
+        spiral.max_step_time = *m;
+      }
+      sp.finish();
+      spec.spiral = spiral;
+    }
+    s.finish();
+    out.maneuvers = spec;
+  }
+  top.finish();
+  d.throw_if_any();
+  out.warnings = d.warnings_;
+  return out;
+}
+
+}  // namespace
+
+ShipFile parse_ship_file(std::string_view text, const std::string& name) {
+  Diagnostics d(name);
+  toml::table root;
+  try {
+    root = toml::parse(text, name);
+  } catch (const toml::parse_error& e) {
+    d.error(static_cast<int>(e.source().begin.line), "", std::string("not valid TOML: ") + std::string(e.description()));
+    d.throw_if_any();
+  }
+  return parse(root, d);
+}
+
+ShipFile load_ship_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    throw InputError({{path.string(), 0, "", "cannot open the ship file (does it exist and is it readable?)"}});
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_ship_file(text.str(), path.string());
+}
+
+}  // namespace shipman

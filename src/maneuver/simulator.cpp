@@ -1,0 +1,151 @@
+#include "shipman/maneuver/simulator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+
+#include "shipman/core/units.hpp"
+#include "shipman/integrate/classic_euler.hpp"
+#include "shipman/integrate/dopri5.hpp"
+
+namespace shipman {
+
+Simulator::Simulator(const AbkowitzModel& model, const SteeringGear& gear,
+                     const IntegratorOptions& options)
+    : model_(model), gear_(gear), options_(options), rudder_(gear, 0.0) {}
+
+void Simulator::reset(const State& x0, double rudder0) {
+  t_ = 0;
+  x_ = x0;
+  rudder_ = RudderSchedule(gear_, rudder0);
+  trajectory_.clear();
+  record();
+}
+
+void Simulator::order_rudder(double command) { rudder_.order(t_, command); }
+
+void Simulator::record() {
+  Sample s;
+  s.t = t_;
+  s.x = x_;
+  s.rudder = rudder_.angle(t_);
+  s.rudder_rate = rudder_.rate(t_);
+  s.xdot = model_.rates(x_.vector(), s.rudder);
+  trajectory_.push(s);
+}
+
+std::string Simulator::check_state() const {
+  auto describe = [&] {
+    return fmt::format("u = {:.4g} m/s, v = {:.4g} m/s, r = {:.4g} deg/s, heading {:.1f} deg, "
+                       "rudder {:.2f} deg",
+                       x_.u, x_.v, units::deg(x_.r), units::deg(x_.psi),
+                       units::deg(rudder_.angle(t_)));
+  };
+  if (!x_.finite())
+    return fmt::format("the state became non-finite at t = {:.1f} s ({}); likely cause: a "
+                       "coefficient of wrong sign or magnitude makes the motion blow up",
+                       t_, describe());
+  if (!(x_.u > 0))
+    return fmt::format("the forward speed is no longer positive at t = {:.1f} s ({}); the model "
+                       "is expanded about forward motion and means nothing there; likely cause: "
+                       "X coefficients (resistance/propulsion) or XVR, XRR of wrong sign",
+                       t_, describe());
+  if (std::abs(x_.v) > x_.u)
+    return fmt::format("the drift angle exceeds 45 deg at t = {:.1f} s ({}); |v/u| > 1 is far "
+                       "outside the range of the captive-model tests; likely cause: the ship is "
+                       "strongly unstable or a Y/N coefficient has the wrong sign",
+                       t_, describe());
+  return {};
+}
+
+RunResult Simulator::run_until(double t_end, const Witness& witness, const StopCondition& stop) {
+  return options_.kind == IntegratorKind::Classic ? run_classic(t_end, witness, stop)
+                                                   : run_adaptive(t_end, witness, stop);
+}
+
+RunResult Simulator::run_classic(double t_end, const Witness& witness, const StopCondition& stop) {
+  const double dt = options_.classic_step;
+  double g_prev = witness ? witness(t_, x_) : 0.0;
+  while (t_ < t_end - 1e-9) {
+    const double delta_end = rudder_.angle(t_ + dt);
+    const StateVector next = classic_euler_step(x_.vector(), dt, [&](double u, double v, double r) {
+      return model_.accelerations(u, v, r, delta_end);
+    });
+    t_ += dt;
+    x_ = State::from(next);
+    if (auto problem = check_state(); !problem.empty())
+      return {RunStatus::Diverged, t_, problem};
+    record();
+    if (witness) {
+      const double g = witness(t_, x_);
+      if (g_prev < 0 && g >= 0) return {RunStatus::EventReached, t_, {}};
+      g_prev = g;
+    }
+    if (stop && stop(trajectory_)) return {RunStatus::ConditionMet, t_, {}};
+  }
+  return {RunStatus::TimeLimit, t_, {}};
+}
+
+RunResult Simulator::run_adaptive(double t_end, const Witness& witness, const StopCondition& stop) {
+  DenseDopri5 stepper(options_.abs_tol, options_.rel_tol, options_.max_step);
+  const DenseDopri5::System system = [&](const StateVector& x, StateVector& dxdt, double t) {
+    dxdt = model_.rates(x, rudder_.angle(t));
+  };
+  double g_prev = witness ? witness(t_, x_) : 0.0;
+  bool initialize = true;
+  double dt_next = std::min(1.0, options_.max_step);
+  while (t_ < t_end - 1e-9) {
+    // Land exactly on the next discontinuity of the rudder's motion and on t_end.
+    double limit = t_end;
+    if (auto b = rudder_.next_breakpoint(t_ + 1e-12)) limit = std::min(limit, *b);
+    if (initialize || t_ + dt_next > limit) {
+      stepper.initialize(x_.vector(), t_, std::min(dt_next, limit - t_));
+      initialize = false;
+    }
+    const auto [t0, t1] = stepper.do_step(system);
+    dt_next = stepper.current_time_step();
+    StateVector x1 = stepper.current_state();
+    double t_new = t1;
+    if (std::abs(t1 - limit) < 1e-9) {  // arrived at the breakpoint: restart cleanly there
+      t_new = limit;
+      initialize = true;
+    }
+    if (witness) {
+      const double g1 = witness(t_new, State::from(x1));
+      if (g_prev < 0 && g1 >= 0) {
+        // Locate the crossing on the dense output (Illinois false position).
+        double a = t0, b = t1, ga = g_prev, gb = g1;
+        int side = 0;
+        for (int i = 0; i < 100 && b - a > 1e-10; ++i) {
+          const double m = (a * gb - b * ga) / (gb - ga);
+          const double gm = witness(m, State::from(stepper.state_at(m)));
+          if (gm >= 0) {
+            b = m;
+            gb = gm;
+            if (side == -1) ga *= 0.5;
+            side = -1;
+          } else {
+            a = m;
+            ga = gm;
+            if (side == 1) gb *= 0.5;
+            side = 1;
+          }
+        }
+        t_ = b;
+        x_ = State::from(stepper.state_at(b));
+        record();
+        return {RunStatus::EventReached, t_, {}};
+      }
+      g_prev = g1;
+    }
+    t_ = t_new;
+    x_ = State::from(x1);
+    if (auto problem = check_state(); !problem.empty())
+      return {RunStatus::Diverged, t_, problem};
+    record();
+    if (stop && stop(trajectory_)) return {RunStatus::ConditionMet, t_, {}};
+  }
+  return {RunStatus::TimeLimit, t_, {}};
+}
+
+}  // namespace shipman

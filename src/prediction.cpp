@@ -1,0 +1,125 @@
+#include "shipman/prediction.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+
+#include "shipman/core/units.hpp"
+
+namespace shipman {
+
+PredictionSpec standard_1965_spec() {
+  PredictionSpec spec;
+  for (int a = 5; a <= 40; a += 5) spec.turning_parameter_rudders.push_back(units::rad(a));
+  spec.turning_circle_rudders = {units::rad(35.0)};
+  spec.zigzags.push_back({units::rad(20.0), units::rad(20.0), -1, 550.0});
+  SpiralSpec spiral;
+  spiral.dsm = {units::rad(25.0), units::rad(10.0), units::rad(-10.0), units::rad(-25.0)};
+  spiral.dsmd = {units::rad(5.0), units::rad(1.0), units::rad(5.0)};
+  spec.spiral = spiral;
+  return spec;
+}
+
+PredictionOptions classic_1965_options() {
+  PredictionOptions o;
+  o.integrator.kind = IntegratorKind::Classic;
+  o.integrator.classic_step = 1.0;
+  o.initial_rudder = InitialRudder::NeutralRounded;
+  return o;
+}
+
+AbkowitzModel prediction_model(const Prediction& p) {
+  return AbkowitzModel(p.coefficients, p.ship.particulars.length_between_perpendiculars,
+                       p.ship.approach_speed, p.ship.scaling);
+}
+
+Prediction predict(const ShipData& ship, const PredictionSpec& spec,
+                   const PredictionOptions& options, const std::string& source_file) {
+  Prediction p;
+  p.ship = ship;
+  p.spec = spec;
+  p.options = options;
+  p.coefficients = ship.coefficients;
+  const double L = ship.particulars.length_between_perpendiculars;
+  const double u0 = ship.approach_speed;
+  if (ship.propulsion) {
+    p.xfit = fit_x_coefficients(*ship.propulsion, L, u0, *ship.particulars.propeller_diameter,
+                                options.interpolation, source_file);
+    p.coefficients[Coef::X0] = p.xfit->X0;
+    p.coefficients[Coef::XU] = p.xfit->XU;
+    p.coefficients[Coef::XUU] = p.xfit->XUU;
+    p.coefficients[Coef::XUUU] = p.xfit->XUUU;
+  }
+  const AbkowitzModel model = prediction_model(p);
+  const double neutral = model.neutral_rudder();
+  p.initial_rudder = options.initial_rudder == InitialRudder::NeutralRounded
+                         ? units::rad(std::round(units::deg(neutral) * 10) / 10)
+                         : neutral;
+  p.stability = linear_stability(p.coefficients, L, u0, neutral);
+  if (p.stability.C <= 0)
+    p.warnings.push_back(fmt::format(
+        "the linear stability criterion C = {:.4g} is not positive: the ship is directionally "
+        "unstable on a straight course; expect a spiral loop",
+        p.stability.C));
+  if (std::abs(p.initial_rudder) > units::rad(5.0))
+    p.warnings.push_back(fmt::format("the neutral rudder angle is {:.2f} deg (above 5 deg)",
+                                     units::deg(p.initial_rudder)));
+
+  ManeuverContext ctx;
+  ctx.model = &model;
+  ctx.gear = ship.steering;
+  ctx.integrator = options.integrator;
+  ctx.initial = State{u0, 0, 0, 0, 0, 0};
+  ctx.initial_rudder = p.initial_rudder;
+  const EventLocation location = options.integrator.kind == IntegratorKind::Classic
+                                     ? EventLocation::FirstSample
+                                     : EventLocation::Interpolated;
+  auto note_failure = [&](const std::string& what, const RunResult& r) {
+    if (!r.ok()) p.warnings.push_back(what + " failed: " + r.message);
+  };
+  auto turn = [&](double command) {
+    TurningResult t;
+    t.run = run_turning_circle(ctx, command, spec.turning_heading_change, spec.turning_time_limit);
+    t.parameters = turning_parameters(t.run.trajectory, command, location);
+    note_failure(fmt::format("turning circle at {:.1f} deg rudder", units::deg(command)), t.run.result);
+    if (t.run.result.status == RunStatus::TimeLimit)
+      p.warnings.push_back(fmt::format(
+          "turning circle at {:.1f} deg rudder: heading change {:.0f} deg not reached in {:.0f} s",
+          units::deg(command), units::deg(spec.turning_heading_change), spec.turning_time_limit));
+    return t;
+  };
+  for (const double a : spec.turning_parameter_rudders) {
+    p.turning_parameters.push_back(turn(a));
+    p.turning_parameters.push_back(turn(-a));
+  }
+  for (const double a : spec.turning_circle_rudders) {
+    // Reuse the run of the parameter table when it is the same maneuver.
+    bool reused = false;
+    for (const auto& t : p.turning_parameters)
+      if (t.run.command == a) {
+        p.turning_circles.push_back(t);
+        reused = true;
+        break;
+      }
+    if (!reused) p.turning_circles.push_back(turn(a));
+  }
+  for (const auto& z : spec.zigzags) {
+    ZigzagResult r;
+    r.run = run_zigzag(ctx, z);
+    r.measures = zigzag_measures(r.run.trajectory, r.run.execute_times, z.heading, location);
+    note_failure(fmt::format("{:.1f}/{:.1f} zig-zag", units::deg(z.rudder), units::deg(z.heading)),
+                 r.run.result);
+    p.zigzags.push_back(std::move(r));
+  }
+  if (spec.spiral) {
+    SpiralResult s;
+    s.run = run_spiral(ctx, *spec.spiral);
+    for (const auto& step : s.run.steps)
+      s.points.push_back(spiral_point(s.run.trajectory, step.rudder, step.t_start, step.t_end,
+                                      step.steady));
+    note_failure("spiral", s.run.result);
+    p.spiral = std::move(s);
+  }
+  return p;
+}
+
+}  // namespace shipman

@@ -1,0 +1,129 @@
+#include "shipman/propulsion/xfit.hpp"
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <fmt/format.h>
+#include <functional>
+
+#include "shipman/core/errors.hpp"
+#include "shipman/core/units.hpp"
+
+namespace shipman {
+namespace {
+
+/// Root of a continuous g on [a, b] by bisection, or nothing when g does not change sign.
+std::optional<double> bisect(const std::function<double(double)>& g, double a, double b) {
+  double ga = g(a), gb = g(b);
+  if (ga == 0) return a;
+  if (gb == 0) return b;
+  if ((ga > 0) == (gb > 0)) return std::nullopt;
+  for (int i = 0; i < 200 && b - a > 1e-15; ++i) {
+    const double m = 0.5 * (a + b);
+    const double gm = g(m);
+    if ((gm > 0) == (ga > 0)) {
+      a = m;
+      ga = gm;
+    } else {
+      b = m;
+    }
+  }
+  return 0.5 * (a + b);
+}
+
+}  // namespace
+
+XFitResult fit_x_coefficients(const PropulsionData& data, double length, double u0,
+                              double diameter, Interpolation interpolation,
+                              const std::string& source_file) {
+  const OpenWaterModel ow(data.open_water, interpolation);
+  const double rho = data.water_density, D = diameter, w = data.wake_fraction,
+               t = data.thrust_deduction;
+  const std::size_t n = data.speeds.size();
+  auto problem = [&](std::string key, std::string message) {
+    return InputError({{source_file, 0, std::move(key), std::move(message)}});
+  };
+
+  // Resistance at the approach speed: the EHP table read linearly (u0 is normally a
+  // listed speed).
+  if (u0 < data.speeds.front() || u0 > data.speeds.back())
+    throw problem("resistance.speed",
+                  fmt::format("the EHP table ({:.2f} to {:.2f} kn) must include the approach "
+                              "speed, found {:.2f} kn",
+                              data.speeds.front() / units::kKnot,
+                              data.speeds.back() / units::kKnot, u0 / units::kKnot));
+  const TabulatedCurve ehp(data.speeds, data.effective_power, Interpolation::Linear);
+  const double r0 = ehp(u0) / u0;
+
+  XFitResult out;
+  out.interpolation = interpolation;
+  out.thrust0 = r0 / (1 - t);
+  const double ua0 = u0 * (1 - w);
+  // KT(J) rho n^2 D^4 = T0 with n = ua/(J D):  KT(J) rho ua^2 D^2 / J^2 - T0 = 0.
+  auto thrust_gap = [&](double J) { return ow.kt(J) * rho * ua0 * ua0 * D * D / (J * J) - out.thrust0; };
+  const auto J0 = bisect(thrust_gap, ow.kt.min_x(), ow.kt.max_x());
+  if (!J0)
+    throw problem("open_water.J",
+                  fmt::format("the open-water table (J {} to {}) does not reach the approach "
+                              "operating point: thrust {:.0f} N is not met for any listed J",
+                              ow.kt.min_x(), ow.kt.max_x(), out.thrust0));
+  out.J0 = *J0;
+  out.n0 = ua0 / (out.J0 * D);
+  out.torque0 = ow.kq(out.J0) * rho * out.n0 * out.n0 * std::pow(D, 5);
+
+  Eigen::MatrixXd A(static_cast<Eigen::Index>(n), 4);
+  Eigen::VectorXd b(static_cast<Eigen::Index>(n));
+  for (std::size_t i = 0; i < n; ++i) {
+    XFitRow row;
+    row.speed = data.speeds[i];
+    row.effective_power = data.effective_power[i];
+    row.resistance = row.effective_power / row.speed;
+    const double ua = row.speed * (1 - w);
+    double J;
+    if (data.plant.constant_rpm) {
+      J = ua / (out.n0 * D);
+      if (!ow.kq.covers(J))
+        throw problem("open_water.J",
+                      fmt::format("at {:.2f} kn with constant rpm the advance ratio is J = {:.4f}, "
+                                  "outside the open-water table (J {} to {})",
+                                  row.speed / units::kKnot, J, ow.kq.min_x(), ow.kq.max_x()));
+    } else {
+      // Q(n, u)/Q0 = (n/n0)^TYPE, in terms of J (n = ua/(J D)).
+      const double type = data.plant.torque_exponent;
+      auto torque_gap = [&](double j) {
+        const double nn = ua / (j * D);
+        return ow.kq(j) * rho * nn * nn * std::pow(D, 5) / out.torque0 - std::pow(nn / out.n0, type);
+      };
+      const auto root = bisect(torque_gap, ow.kq.min_x(), ow.kq.max_x());
+      if (!root)
+        throw problem("open_water.J",
+                      fmt::format("at {:.2f} kn the power-plant law (TYPE = {}) has no operating "
+                                  "point inside the open-water table (J {} to {})",
+                                  row.speed / units::kKnot, type, ow.kq.min_x(), ow.kq.max_x()));
+      J = *root;
+    }
+    row.advance_ratio = J;
+    row.revolutions = ua / (J * D);
+    row.thrust = ow.kt(J) * rho * row.revolutions * row.revolutions * std::pow(D, 4);
+    row.torque = ow.kq(J) * rho * row.revolutions * row.revolutions * std::pow(D, 5);
+    row.x_force = row.thrust * (1 - t) - row.resistance;
+    row.du = (row.speed - u0) / row.speed;
+    row.x_prime = row.x_force / (0.5 * rho * length * length * row.speed * row.speed);
+    const auto k = static_cast<Eigen::Index>(i);
+    A(k, 0) = 1;
+    A(k, 1) = row.du;
+    A(k, 2) = row.du * row.du;
+    A(k, 3) = row.du * row.du * row.du;
+    b(k) = row.x_prime;
+    out.rows.push_back(row);
+  }
+  const Eigen::Vector4d coef = A.colPivHouseholderQr().solve(b);
+  out.X0 = coef(0);
+  out.XU = coef(1);
+  out.XUU = coef(2);
+  out.XUUU = coef(3);
+  for (auto& row : out.rows)
+    row.x_prime_faired = out.X0 + row.du * (out.XU + row.du * (out.XUU + row.du * out.XUUU));
+  return out;
+}
+
+}  // namespace shipman

@@ -1,0 +1,356 @@
+#include "shipman/report/text_report.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+#include <vector>
+
+#include "shipman/core/units.hpp"
+
+namespace shipman {
+namespace {
+
+using units::deg;
+
+/// Units of the printed report.
+struct Printing {
+  bool imperial;
+  double length;  // SI per printed length unit
+  const char* length_name;
+  double force;   // SI per printed force unit (1e5 lb, or kN)
+  const char* force_name;
+  double torque;
+  const char* torque_name;
+  double power;
+  const char* power_name;
+  explicit Printing(bool imp)
+      : imperial(imp),
+        length(imp ? units::kFoot : 1.0),
+        length_name(imp ? "FT" : "M"),
+        force(imp ? 1e5 * units::kPoundForce : 1e3),
+        force_name(imp ? "*10-5 LB" : "KN"),
+        torque(imp ? 1e5 * units::kPoundForce * units::kFoot : 1e3),
+        torque_name(imp ? "*10-5 LB*FT" : "KN*M"),
+        power(imp ? units::kHorsepower : 1e3),
+        power_name(imp ? "HP" : "KW") {}
+};
+
+class Pages {
+ public:
+  explicit Pages(std::string title) : title_(std::move(title)) {}
+  /// Starts a page and returns its number.
+  int begin(const std::string& section) {
+    pages_.emplace_back();
+    sections_.push_back(section);
+    const int n = static_cast<int>(pages_.size());
+    line(fmt::format("{:<96}PAGE {}", title_, n));
+    line("");
+    return n;
+  }
+  void line(const std::string& s) { pages_.back() += s + "\n"; }
+  std::string join() const {
+    std::string out;
+    for (std::size_t i = 0; i < pages_.size(); ++i) {
+      if (i > 0) out += "\f\n";
+      out += pages_[i];
+    }
+    return out;
+  }
+  std::size_t count() const { return pages_.size(); }
+
+ private:
+  std::string title_;
+  std::vector<std::string> pages_;
+  std::vector<std::string> sections_;
+};
+
+std::string dotted(const std::string& name, std::size_t width = 46) {
+  std::string s = name + " ";
+  while (s.size() < width) s += '.';
+  return s;
+}
+
+/// A coefficient in units of 1e-5 as the report prints it: "-1160.4E-5".
+std::string e5(double v) { return fmt::format("{:.1f}E-5", v * 1e5); }
+
+std::string history_header() {
+  return fmt::format("{:>10}{:>10}{:>12}{:>12}{:>10}{:>10}{:>12}{:>10}\n{:>10}{:>10}{:>12}{:>12}{:>10}{:>10}{:>12}{:>10}",
+                     "TIME", "RUDDER", "ADVANCE", "TRANSFER", "SPEED", "HEADING", "ANGULAR", "DRIFT",
+                     "AFTER EXEC", "ANGLE", "", "", "", "ANGLE", "VELOCITY", "ANGLE");
+}
+
+/// History rows every `interval` seconds until the end of the trajectory, paginated.
+void history_pages(Pages& pages, const std::string& heading, const Trajectory& tr, double interval,
+                   const Printing& pr, double t_end) {
+  const int rows_per_page = 50;
+  int row = 0;
+  bool first = true;
+  for (double t = 0; t <= std::min(t_end, tr.back().t) + 1e-9; t += interval) {
+    if (row % rows_per_page == 0) {
+      pages.begin(heading);
+      pages.line(first ? heading : heading + " (CONTINUED)");
+      pages.line("");
+      pages.line(history_header());
+      pages.line(fmt::format("{:>10}{:>10}{:>12}{:>12}{:>10}{:>10}{:>12}{:>10}", "SEC", "DEG", pr.length_name,
+                             pr.length_name, "KNOTS", "DEG", "DEG/SEC", "DEG"));
+      pages.line("");
+      first = false;
+    }
+    const State x = tr.at(t);
+    pages.line(fmt::format("{:10.1f}{:10.1f}{:12.1f}{:12.1f}{:10.2f}{:10.1f}{:12.3f}{:10.1f}", t,
+                           deg(tr.rudder_at(t)), x.x0 / pr.length, x.y0 / pr.length,
+                           x.speed() / units::kKnot, deg(x.psi), deg(x.r), deg(x.drift())));
+    ++row;
+  }
+}
+
+std::string plant_sentence(const PowerPlant& plant) {
+  if (plant.constant_rpm) return "CONSTANT PROPELLER REVOLUTIONS DURING MANEUVRE";
+  const char* kind = plant.torque_exponent == -1 ? "TURBINE SHIP - "
+                     : plant.torque_exponent == 0 ? "DIESEL SHIP - "
+                                                  : "";
+  return fmt::format("{}PROPELLER TORQUE VARY PROPORTIONAL TO REVOLUTIONS IN {:.3f} POWER DURING MANEUVRE",
+                     kind, plant.torque_exponent);
+}
+
+}  // namespace
+
+std::string text_report(const Prediction& p) {
+  const Printing pr(p.ship.display.imperial);
+  const bool classic = p.options.integrator.kind == IntegratorKind::Classic;
+  Pages pages(p.ship.title);
+  std::vector<std::pair<std::string, int>> contents;
+  const auto& pp = p.ship.particulars;
+  const double L = pp.length_between_perpendiculars;
+
+  // PAGE 1
+  contents.emplace_back("PRINCIPLE SHIP DATA (IN CONDITION TESTED)", pages.begin("ship data"));
+  pages.line("PRINCIPLE SHIP DATA (IN CONDITION TESTED)");
+  pages.line("");
+  auto item = [&](const std::string& name, const std::optional<double>& v, double scale, const char* unit,
+                  const char* format = "{:12.2f}") {
+    pages.line(fmt::format("  {} = {}  {}", dotted(name),
+                           v ? fmt::format(fmt::runtime(format), *v / scale) : fmt::format("{:>12}", "-"), unit));
+  };
+  item("LENGTH BETWEEN PERPENDICULARS", L, pr.length, pr.length_name);
+  item("LENGTH ON WATERLINE", pp.length_waterline, pr.length, pr.length_name);
+  item("BEAM (MOULDED)", pp.beam, pr.length, pr.length_name);
+  item("DRAFT AT F.P.", pp.draft_forward, pr.length, pr.length_name);
+  item("DRAFT AT A.P.", pp.draft_aft, pr.length, pr.length_name);
+  item("L.C.G. (FROM ORIGIN, POSITIVE FORWARD)", pp.lcg, pr.length, pr.length_name);
+  item("RADIUS OF GYRATION", pp.radius_of_gyration, pr.length, pr.length_name);
+  item("DISPLACEMENT", pp.displacement, pr.imperial ? units::kLongTon : 1000.0, pr.imperial ? "TONS" : "T",
+       "{:12.0f}");
+  item("NUMBER OF PROPELLERS", static_cast<double>(pp.propeller_count), 1.0, "", "{:12.0f}");
+  item("PROPELLER DIAMETER", pp.propeller_diameter, pr.length, pr.length_name);
+  item("PITCH RATIO AT 0.7 R", pp.pitch_ratio, 1.0, "");
+  item("PROJECTED AREA / DISC AREA", pp.area_ratio, 1.0, "");
+  item("REVOLUTIONS (COMPUTED)", p.xfit ? std::optional<double>(p.xfit->n0 * 60) : std::nullopt, 1.0, "RPM", "{:12.1f}");
+  item("APPROACH SPEED", p.ship.approach_speed, units::kKnot, "KNOTS");
+  item("RUDDER RATE", p.ship.steering.rate, units::kDegree, "DEG/SEC");
+  item("TIME LAG OF RUDDER SYSTEM", p.ship.steering.time_lag, 1.0, "SEC");
+  item("MAXIMUM RUDDER ANGLE", p.ship.steering.max_angle, units::kDegree, "DEG");
+  pages.line("");
+  pages.line(fmt::format("  INTEGRATION: {}", classic ? "CLASSIC (1965) SEMI-IMPLICIT EULER, STEP 1 SEC"
+                                                      : fmt::format("ADAPTIVE DORMAND-PRINCE 5(4), REL. TOL. {:.0e}",
+                                                                    p.options.integrator.rel_tol)));
+  pages.line(fmt::format("  NON-DIMENSIONAL BY: {}", p.ship.scaling == SpeedScaling::ForwardSpeed
+                                                         ? "FORWARD SPEED U (AS IN 1965)"
+                                                         : "TOTAL SPEED V = SQRT(U**2+V**2)"));
+  for (const auto& w : p.warnings) pages.line("  WARNING: " + w);
+
+  // PAGE 2
+  if (p.xfit) {
+    const XFitResult& x = *p.xfit;
+    const PropulsionData& prop = *p.ship.propulsion;
+    contents.emplace_back("CALCULATION OF COEFFICIENTS XU, XUU, AND XUUU", pages.begin("xfit"));
+    pages.line("CALCULATION OF THE NON-DIM. COEFFICIENTS XU, XUU AND XUUU");
+    pages.line("ON THE BASIS OF SHIP EHP-DATA AND OPEN-WATER PROPELLER CURVES");
+    pages.line("");
+    pages.line("X-FORCE = PROPELLER THRUST*(1-T) - RESISTANCE = XU*DELU + XUU*DELU**2 + XUUU*DELU**3 (NON-DIM)");
+    pages.line("WHERE DELU = (U-U0)/U = NON-DIM. CHANGE IN FORWARD SPEED");
+    pages.line("");
+    pages.line(fmt::format("APPROACH SPEED U0 = {:.2f} KNOTS   WAKE COEFFICIENT W = {:.3f}   THRUST DEDUCTION T = {:.3f}",
+                           p.ship.approach_speed / units::kKnot, prop.wake_fraction, prop.thrust_deduction));
+    pages.line(plant_sentence(prop.plant));
+    pages.line(fmt::format("OPEN-WATER CURVES READ BY: {}", interpolation_name(x.interpolation)));
+    pages.line("");
+    pages.line(fmt::format("{:>10}{:>10}{:>10}", "J", "KT", "KQ"));
+    for (std::size_t i = 0; i < prop.open_water.J.size(); ++i)
+      pages.line(fmt::format("{:10.3f}{:10.4f}{:10.5f}", prop.open_water.J[i], prop.open_water.KT[i], prop.open_water.KQ[i]));
+    pages.line("");
+    pages.line(fmt::format("{:>8}{:>9}{:>10}{:>10}{:>12}{:>8}{:>10}{:>9}{:>10}{:>10}", "SPEED", "EHP", "RESIST.",
+                           "THRUST", "TORQUE", "REVS.", "X", "DELU", "X", "X FAIRED"));
+    pages.line(fmt::format("{:>8}{:>9}{:>10}{:>10}{:>12}{:>8}{:>10}{:>9}{:>10}{:>10}", "KNOTS", pr.power_name,
+                           pr.force_name, pr.force_name, pr.torque_name, "RPM", pr.force_name, "NON-DIM", "*10+5", "*10+5"));
+    pages.line("");
+    for (const XFitRow& r : x.rows)
+      pages.line(fmt::format("{:8.1f}{:9.0f}{:10.4f}{:10.4f}{:12.4f}{:8.1f}{:10.4f}{:9.3f}{:10.2f}{:10.2f}",
+                             r.speed / units::kKnot, r.effective_power / pr.power, r.resistance / pr.force,
+                             r.thrust / pr.force, r.torque / pr.torque, r.revolutions * 60, r.x_force / pr.force,
+                             r.du, r.x_prime * 1e5, r.x_prime_faired * 1e5));
+    pages.line("");
+    pages.line(fmt::format("COEFFICIENTS (NON-DIM)   XU = {}   XUU = {}   XUUU = {}   (X0 = {})", e5(x.XU),
+                           e5(x.XUU), e5(x.XUUU), e5(x.X0)));
+  }
+
+  // PAGE 3
+  contents.emplace_back("COEFFICIENTS AND STABILITY ROOTS", pages.begin("coefficients"));
+  pages.line("COEFFICIENTS (INPUT DATA) AND STABILITY ROOTS");
+  pages.line("");
+  {
+    std::vector<Coef> eq[3];
+    for (std::size_t i = 0; i < kCoefficientCount; ++i) {
+      const Coef c = static_cast<Coef>(i);
+      const char e = coefficient_equation(c);
+      eq[e == 'X' ? 0 : e == 'Y' ? 1 : 2].push_back(c);
+    }
+    pages.line(fmt::format("{:<30}{:<30}{:<30}", "X-EQUATION", "Y-EQUATION", "N-EQUATION"));
+    pages.line(fmt::format("{:<10}{:<20}{:<10}{:<20}{:<10}{:<20}", "VARIABLE", "COEFFICIENT", "VARIABLE",
+                           "COEFFICIENT", "VARIABLE", "COEFFICIENT"));
+    const std::size_t rows = std::max({eq[0].size(), eq[1].size(), eq[2].size()});
+    for (std::size_t r = 0; r < rows; ++r) {
+      std::string line;
+      for (const auto& column : eq) {
+        if (r < column.size())
+          line += fmt::format("{:<10}{:<20}", coefficient_name(column[r]), e5(p.coefficients[column[r]]));
+        else
+          line += fmt::format("{:30}", "");
+      }
+      pages.line(line);
+    }
+  }
+  pages.line("");
+  pages.line("UNITS                 DIMENSIONAL                NON-DIMENSIONALIZED WITH");
+  const char* ref_speed = p.ship.scaling == SpeedScaling::ForwardSpeed ? "U" : "V";
+  const std::string m = pr.imperial ? "LB*SEC**2/FT" : "KG";
+  const std::string f = pr.imperial ? "LB" : "N";
+  const std::string fl = pr.imperial ? "LB*FT" : "N*M";
+  const std::string v = pr.imperial ? "FT/SEC" : "M/SEC";
+  const std::string a = pr.imperial ? "FT/SEC/SEC" : "M/SEC/SEC";
+  const std::string lpp = "LPP";
+  pages.line(fmt::format("  MASS                {:<27}RHO*{}**3/2", m, lpp));
+  pages.line(fmt::format("  X AND Y FORCES      {:<27}RHO*{}**2*{}**2/2", f, lpp, ref_speed));
+  pages.line(fmt::format("  N MOMENT            {:<27}RHO*{}**3*{}**2/2", fl, lpp, ref_speed));
+  pages.line(fmt::format("  U AND V             {:<27}{}", v, ref_speed));
+  pages.line(fmt::format("  R                   {:<27}{}/{}", "RADIANS/SEC", ref_speed, lpp));
+  pages.line(fmt::format("  D                   {:<27}", "RADIANS"));
+  pages.line(fmt::format("  UDOT AND VDOT       {:<27}{}**2/{}", a, ref_speed, lpp));
+  pages.line(fmt::format("  RDOT                {:<27}{}**2/{}**2", "RADIANS/SEC/SEC", ref_speed, lpp));
+  pages.line("");
+  const Stability& s = p.stability;
+  pages.line("STABILITY ROOTS");
+  if (s.complex_roots) {
+    pages.line(fmt::format("  SIGMA 1 = {:.4E} + {:.4E} I", s.sigma1, s.sigma_imag));
+    pages.line(fmt::format("  SIGMA 2 = {:.4E} - {:.4E} I", s.sigma2, s.sigma_imag));
+  } else {
+    pages.line(fmt::format("  SIGMA 1 = {:.4E}", s.sigma1));
+    pages.line(fmt::format("  SIGMA 2 = {:.4E}", s.sigma2));
+  }
+  pages.line(fmt::format("  SIGMA 3 = {:.4E}", s.sigma3));
+  pages.line("");
+  pages.line(fmt::format("STABILITY CRITERION = {:.4E}  ({})", s.C, s.C > 0 ? "STABLE" : "UNSTABLE"));
+  pages.line(fmt::format("SLOPE OF R-D CURVE = {:.4f} (DEG/SEC)/DEG", s.r_delta_slope));
+  pages.line(fmt::format("NEUTRAL RUDDER ANGLE = {:.2f} DEG  (INITIAL RUDDER ANGLE OF ALL MANEUVERS {:.2f} DEG)",
+                         deg(s.neutral_rudder), deg(p.initial_rudder)));
+
+  // PAGE 4
+  if (!p.turning_parameters.empty()) {
+    contents.emplace_back("TURNING CIRCLE PARAMETERS", pages.begin("turning parameters"));
+    pages.line("TURNING CIRCLE PARAMETERS");
+    pages.line(classic ? "(DISTANCES TRUNCATED TO WHOLE UNITS AS XPMC PRINTED THEM; TIMES AT THE FIRST STEP REACHED)"
+                       : "(EVENTS LOCATED BETWEEN INTEGRATION STEPS)");
+    pages.line("");
+    pages.line(fmt::format("{:>8}{:>10}{:>10}{:>10}{:>10}{:>9}{:>9}{:>10}{:>10}{:>9}{:>9}", "RUDDER", "ADVANCE",
+                           "TRANSFER", "MAX", "TACT", "TIME FOR", "HDG CHG", "MAX", "STEADY", "STEADY", "FINAL"));
+    pages.line(fmt::format("{:>8}{:>10}{:>10}{:>10}{:>10}{:>9}{:>9}{:>10}{:>10}{:>9}{:>9}", "ANGLE", "(90 DEG)",
+                           "(90 DEG)", "ADVANCE", "DIAM", "(90)", "(180)", "TRANSFER", "TURN RAD", "DRIFT", "SPEED"));
+    pages.line(fmt::format("{:>8}{:>10}{:>10}{:>10}{:>10}{:>9}{:>9}{:>10}{:>10}{:>9}{:>9}", "DEG", pr.length_name,
+                           pr.length_name, pr.length_name, pr.length_name, "SEC", "SEC", pr.length_name,
+                           pr.length_name, "DEG", "KNOTS"));
+    pages.line("");
+    // XPMC's page 4 is reproduced with distances truncated toward zero and the steady
+    // radius rounded (docs/report.md); modern output rounds everything.
+    auto dist = [&](const std::optional<double>& x, bool truncate = true) {
+      if (!x) return fmt::format("{:>10}", "-");
+      const double value = *x / pr.length;
+      return fmt::format("{:10.0f}", classic && truncate ? std::trunc(value) : std::round(value));
+    };
+    auto time = [&](const std::optional<double>& t) {
+      if (!t) return fmt::format("{:>9}", "-");
+      return classic ? fmt::format("{:9.0f}", *t) : fmt::format("{:9.1f}", *t);
+    };
+    for (const TurningResult& t : p.turning_parameters) {
+      const TurningParameters& q = t.parameters;
+      pages.line(fmt::format("{:8.1f}{}{}{}{}{}{}{}{}{:>9}{:>9}", deg(q.rudder), dist(q.advance_90), dist(q.transfer_90),
+                             dist(q.max_advance), dist(q.tactical_diameter), time(q.time_90), time(q.time_180),
+                             dist(q.max_transfer), dist(q.steady_radius, false),
+                             q.steady_drift ? fmt::format("{:.1f}", deg(*q.steady_drift)) : "-",
+                             q.steady_speed ? fmt::format("{:.2f}", *q.steady_speed / units::kKnot) : "-") +
+                 (t.run.result.ok() ? "" : "  FAILED"));
+    }
+  }
+
+  // PAGES 5-6
+  for (const TurningResult& t : p.turning_circles) {
+    const std::string heading = fmt::format("TURNING CIRCLE FOR {:.1f} DEG. RUDDER", deg(t.run.command));
+    contents.emplace_back(heading, static_cast<int>(pages.count()) + 1);
+    history_pages(pages, heading, t.run.trajectory, p.spec.history_interval, pr, t.run.trajectory.back().t);
+    if (!t.run.result.ok()) pages.line("  MANEUVER FAILED: " + t.run.result.message);
+  }
+
+  // PAGES 7-8
+  for (const ZigzagResult& z : p.zigzags) {
+    const std::string heading = fmt::format("{:.1f} DEG. - {:.1f} DEG. ZIG-ZAG MANEUVER", deg(z.run.spec.rudder),
+                                            deg(z.run.spec.heading));
+    contents.emplace_back(heading, static_cast<int>(pages.count()) + 1);
+    history_pages(pages, heading, z.run.trajectory, p.spec.history_interval, pr, z.run.spec.duration);
+    pages.line("");
+    pages.line(fmt::format("FIRST RUDDER ORDER {:.1f} DEG ({})", deg(z.run.spec.first_side * z.run.spec.rudder),
+                           z.run.spec.first_side < 0 ? "STARBOARD" : "PORT"));
+    std::string ex = "EXECUTE TIMES (SEC)   ";
+    for (double e : z.run.execute_times) ex += fmt::format("{:8.1f}", e);
+    pages.line(ex);
+    std::string ov = "OVERSHOOT ANGLES (DEG)";
+    for (double o : z.measures.overshoots) ov += fmt::format("{:8.1f}", deg(o));
+    pages.line(ov);
+    if (!z.measures.reach_times.empty())
+      pages.line(fmt::format("TIME TO FIRST EXECUTE (REACH) = {:.1f} SEC", z.measures.reach_times.front()));
+    if (z.measures.period) pages.line(fmt::format("PERIOD (EXECUTE 1 TO EXECUTE 3) = {:.1f} SEC", *z.measures.period));
+    if (!z.run.result.ok()) pages.line("  MANEUVER FAILED: " + z.run.result.message);
+  }
+
+  // PAGES 9-10
+  if (p.spiral) {
+    const int rows_per_page = 50;
+    int row = 0;
+    for (const SpiralPoint& s : p.spiral->points) {
+      if (row % rows_per_page == 0) {
+        const int n = pages.begin("spiral");
+        if (row == 0) contents.emplace_back("SPIRAL MANEUVER", n);
+        pages.line(row == 0 ? "SPIRAL MANEUVER" : "SPIRAL MANEUVER (CONTINUED)");
+        pages.line("");
+        pages.line(fmt::format("{:>10}{:>16}{:>16}{:>14}{:>14}{:>16}", "RUDDER", "STEADY RATE OF", "TIME TO REACH",
+                               "SPEED IN", "DRIFT ANGLE IN", "TURNING RADIUS"));
+        pages.line(fmt::format("{:>10}{:>16}{:>16}{:>14}{:>14}{:>16}", "ANGLE", "CHANGE OF HDG", "STEADY STATE",
+                               "STEADY STATE", "STEADY STATE", "IN STEADY STATE"));
+        pages.line(fmt::format("{:>10}{:>16}{:>16}{:>14}{:>14}{:>16}", "DEG", "DEG/SEC", "SEC", "KNOTS", "DEG",
+                               pr.length_name));
+        pages.line("");
+      }
+      pages.line(fmt::format("{:10.1f}{:16.3f}{:16.0f}{:14.2f}{:14.1f}{:>16}{}", deg(s.rudder), deg(s.steady_yaw_rate),
+                             s.time_to_steady, s.speed / units::kKnot, deg(s.drift),
+                             s.radius ? fmt::format("{:.1f}", *s.radius / pr.length) : "-",
+                             s.steady ? "" : "  (NOT STEADY)"));
+      ++row;
+    }
+    if (!p.spiral->run.result.ok()) pages.line("  MANEUVER FAILED: " + p.spiral->run.result.message);
+  }
+
+  // Contents page first.
+  std::string head = fmt::format("{:<96}\n\nCONTENTS\n\n", p.ship.title);
+  if (!p.ship.identification.empty()) head = fmt::format("{}\n{}\n\nCONTENTS\n\n", p.ship.title, p.ship.identification);
+  for (const auto& [name, page] : contents) head += fmt::format("  {} PAGE {}\n", dotted(name, 48), page);
+  return head + "\f\n" + pages.join();
+}
+
+}  // namespace shipman
