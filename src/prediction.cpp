@@ -24,6 +24,7 @@ PredictionOptions classic_1965_options() {
   o.integrator.kind = IntegratorKind::Classic;
   o.integrator.classic_step = 1.0;
   o.initial_rudder = InitialRudder::NeutralRounded;
+  o.events = EventLocation::FirstSample;
   return o;
 }
 
@@ -48,6 +49,7 @@ Prediction predict(const ShipData& ship, const PredictionSpec& spec,
     p.coefficients[Coef::XU] = p.xfit->XU;
     p.coefficients[Coef::XUU] = p.xfit->XUU;
     p.coefficients[Coef::XUUU] = p.xfit->XUUU;
+    for (const auto& w : p.xfit->warnings) p.warnings.push_back(w);
   }
   const AbkowitzModel model = prediction_model(p);
   const double neutral = model.neutral_rudder();
@@ -70,16 +72,16 @@ Prediction predict(const ShipData& ship, const PredictionSpec& spec,
   ctx.integrator = options.integrator;
   ctx.initial = State{u0, 0, 0, 0, 0, 0};
   ctx.initial_rudder = p.initial_rudder;
-  const EventLocation location = options.integrator.kind == IntegratorKind::Classic
-                                     ? EventLocation::FirstSample
-                                     : EventLocation::Interpolated;
+  const EventLocation location = options.events;
   auto note_failure = [&](const std::string& what, const RunResult& r) {
     if (!r.ok()) p.warnings.push_back(what + " failed: " + r.message);
   };
   auto turn = [&](double command) {
     TurningResult t;
     t.run = run_turning_circle(ctx, command, spec.turning_heading_change, spec.turning_time_limit);
-    t.parameters = turning_parameters(t.run.trajectory, command, location);
+    // A failed run measures nothing: its parameters stay empty (the run status says why).
+    t.parameters = t.run.result.ok() ? turning_parameters(t.run.trajectory, command, location)
+                                     : TurningParameters{command};
     note_failure(fmt::format("turning circle at {:.1f} deg rudder", units::deg(command)), t.run.result);
     if (t.run.result.status == RunStatus::TimeLimit)
       p.warnings.push_back(fmt::format(
@@ -105,7 +107,8 @@ Prediction predict(const ShipData& ship, const PredictionSpec& spec,
   for (const auto& z : spec.zigzags) {
     ZigzagResult r;
     r.run = run_zigzag(ctx, z);
-    r.measures = zigzag_measures(r.run.trajectory, r.run.execute_times, z.heading, location);
+    if (r.run.result.ok())
+      r.measures = zigzag_measures(r.run.trajectory, r.run.execute_times, z.heading, location);
     note_failure(fmt::format("{:.1f}/{:.1f} zig-zag", units::deg(z.rudder), units::deg(z.heading)),
                  r.run.result);
     p.zigzags.push_back(std::move(r));
@@ -118,6 +121,28 @@ Prediction predict(const ShipData& ship, const PredictionSpec& spec,
                                       step.steady));
     note_failure("spiral", s.run.result);
     p.spiral = std::move(s);
+  }
+  if (p.xfit) {
+    // The fitted X polynomial is read outside the EHP speeds it was fitted over?
+    double lowest = u0;
+    std::string where;
+    auto scan = [&](const Trajectory& tr, const std::string& name) {
+      for (const Sample& s : tr.samples())
+        if (s.x.u < lowest) {
+          lowest = s.x.u;
+          where = name;
+        }
+    };
+    for (const auto& t : p.turning_parameters)
+      scan(t.run.trajectory, fmt::format("the {:.1f} deg turn", units::deg(t.run.command)));
+    for (const auto& z : p.zigzags) scan(z.run.trajectory, "a zig-zag");
+    if (p.spiral) scan(p.spiral->run.trajectory, "the spiral");
+    const double table_low = ship.propulsion->speeds.front();
+    if (lowest < table_low)
+      p.warnings.push_back(fmt::format(
+          "{} slows to u = {:.2f} kn, below the lowest EHP speed {:.2f} kn: the fitted X "
+          "coefficients are extrapolated there",
+          where, lowest / units::kKnot, table_low / units::kKnot));
   }
   return p;
 }

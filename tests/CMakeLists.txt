@@ -2,9 +2,63 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 add_executable(shipman_tests
   unit/test_units.cpp
+  unit/test_model.cpp
+  unit/test_rudder.cpp
+  unit/test_integrators.cpp
+  unit/test_analysis.cpp
+  golden/test_xfit.cpp
+  golden/test_stability.cpp
+  golden/test_turning.cpp
+  property/test_properties.cpp
 )
 target_link_libraries(shipman_tests PRIVATE shipman::shipman GTest::gtest_main shipman_warnings)
 target_compile_definitions(shipman_tests PRIVATE
   SHIPMAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SHIPMAN_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/../shared/spec/reference")
 gtest_discover_tests(shipman_tests DISCOVERY_TIMEOUT 60)
+
+# Command-line tests: the program as a user runs it (tests/cli/expect.sh EXIT REGEX CMD...).
+set(SHIPMAN_EXE $<TARGET_FILE:shipman_cli>)
+set(EXPECT ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh)
+set(BAD ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad)
+set(MARINER ${PROJECT_SOURCE_DIR}/data/ships/mariner.toml)
+function(shipman_cli_test name exit_code regex)
+  add_test(NAME cli.${name} COMMAND ${EXPECT} ${exit_code} ${regex} ${ARGN})
+endfunction()
+
+shipman_cli_test(help 0 "predict +Predict" ${SHIPMAN_EXE} --help)
+shipman_cli_test(predict_help 0 "--classic.*" ${SHIPMAN_EXE} predict --help)
+shipman_cli_test(check_help 0 "Validate" ${SHIPMAN_EXE} check --help)
+shipman_cli_test(no_command 2 "subcommand" ${SHIPMAN_EXE})
+shipman_cli_test(check_mariner 0 "OK" ${SHIPMAN_EXE} check ${MARINER})
+shipman_cli_test(predict_mariner_stdout 0 "TURNING CIRCLE PARAMETERS" ${SHIPMAN_EXE} predict ${MARINER})
+shipman_cli_test(predict_classic_page4 0 "35.0      1818     -1214      1833      2817      111      239     -2832      1412     -8.8     9.42"
+                 ${SHIPMAN_EXE} predict ${MARINER} --classic)
+shipman_cli_test(predict_json_stdout 0 "\"turning_parameters\"" ${SHIPMAN_EXE} predict ${MARINER} --json)
+shipman_cli_test(missing_file 2 "does not exist|File does not exist" ${SHIPMAN_EXE} predict /nonexistent.toml)
+shipman_cli_test(bad_zigzag_option 1 "--zigzag: expected RUDDER/HEADING" ${SHIPMAN_EXE} predict ${MARINER} --zigzag 20x20)
+
+# Bad input: one clear message naming file, line and key; nothing is written.
+foreach(case_regex
+    "missing_coefficients|missing_coefficients.toml: coefficients: missing section \\[coefficients\\]"
+    "unknown_key|unknown_key.toml:11: particulars.lenght_between_perpendiculars: unknown key \\(did you mean \"length_between_perpendiculars\"\\?\\)"
+    "non_numeric|non_numeric.toml:70: coefficients.YV: expected a number, found the string"
+    "non_finite|non_finite.toml:89: coefficients.NV: expected a finite number"
+    "ehp_not_increasing|ehp_not_increasing.toml:35: resistance.speed\\[2\\]: values must be strictly increasing"
+    "few_ehp_points|few_ehp_points.toml:35: resistance.speed: the cubic fit .* needs at least 4 speeds"
+    "propeller_range|propeller_range.toml:42: open_water.J: at 7.00 kn .* no operating point inside the open-water table"
+    "negative_length|negative_length.toml:11: particulars.length_between_perpendiculars: must be positive, found \"-528.0 ft\""
+    "missing_unit|missing_unit.toml:11: particulars.length_between_perpendiculars: .*the unit is missing"
+    "unknown_unit|unknown_unit.toml:23: propeller.diameter: unknown length unit \"yd\""
+    "thrust_deduction|thrust_deduction.toml:21: propeller.thrust_deduction: must be in \\[0, 1\\), found 1"
+    "mass_matrix|mass_matrix.toml:58: coefficients.YVDOT: the sway-yaw mass matrix must be positive definite"
+    "bad_toml|bad_toml.toml:46: not valid TOML"
+    "rudder_beyond_max|rudder_beyond_max.toml:107: maneuvers.zigzag\\[0\\].rudder_deg: rudder angle 45 deg exceeds")
+  string(REPLACE "|" ";" parts "${case_regex}")
+  list(GET parts 0 case)
+  list(GET parts 1 regex)
+  add_test(NAME cli.bad.${case}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh ${SHIPMAN_EXE} ${BAD}/${case}.toml "${regex}")
+endforeach()
+
+add_test(NAME cli.outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/outputs.sh ${SHIPMAN_EXE} ${MARINER} ${BAD}/divergent.toml)

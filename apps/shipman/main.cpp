@@ -159,7 +159,13 @@ int run_predict(const PredictArgs& a) {
     spec.spiral = s;
   }
 
-  const Prediction p = predict(file.ship, spec, options, a.ship_file);
+  const Prediction p = [&] {
+    try {
+      return predict(file.ship, spec, options, a.ship_file);
+    } catch (const InputError& e) {
+      throw with_lines(e, file);
+    }
+  }();
   for (const auto& w : p.warnings) std::cerr << "shipman: warning: " << w << "\n";
   const std::string report = text_report(p);
   const auto json = results_json(p);

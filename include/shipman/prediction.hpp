@@ -40,10 +40,12 @@ struct PredictionOptions {
   IntegratorOptions integrator;
   Interpolation interpolation = Interpolation::QuarticInJ2;
   InitialRudder initial_rudder = InitialRudder::Neutral;
+  EventLocation events = EventLocation::Interpolated;  ///< how page-4 events are dated
 };
 
 /// The options that reproduce the 1965 program: the classic integrator with dt = 1 s,
 /// events at the first step reached, the neutral rudder rounded to 0.1 deg.
+/// (Both are needed to reproduce its page 4 to the printed foot; docs/report.md.)
 PredictionOptions classic_1965_options();
 
 struct TurningResult {

@@ -76,6 +76,7 @@ ordered_json results_json(const Prediction& p) {
     }
     o["speed_scaling"] = p.ship.scaling == SpeedScaling::ForwardSpeed ? "forward_speed" : "total_speed";
     o["open_water_interpolation"] = std::string(interpolation_name(p.options.interpolation));
+    o["events"] = p.options.events == EventLocation::FirstSample ? "first_step_reached" : "interpolated";
     o["initial_rudder_deg"] = number(deg(p.initial_rudder));
     j["options"] = o;
   }

@@ -75,6 +75,7 @@ class Diagnostics {
   }
   const std::string& file() const { return file_; }
   std::vector<std::string> warnings_;
+  std::map<std::string, int> key_lines_;
 
  private:
   std::string file_;
@@ -95,6 +96,7 @@ class Section {
   const toml::node* node(std::string_view k, bool required, std::string_view expected) {
     known_.emplace_back(k);
     const toml::node* n = table_ ? table_->get(k) : nullptr;
+    if (n) d_.key_lines_[key(k)] = line_of(*n);
     if (!n && required)
       d_.error(line_, key(k), fmt::format("missing; expected {}", expected));
     return n;
@@ -153,6 +155,7 @@ class Section {
       return std::nullopt;
     }
     const std::string text = *n->value<std::string>();
+    raw_[std::string(k)] = text;
     std::istringstream in(text);
     double value = 0;
     std::string unit, rest;
@@ -218,6 +221,11 @@ class Section {
 
   /// Marks `k` as known without reading it (read elsewhere).
   void allow(std::string_view k) { known_.emplace_back(k); }
+  /// The text of a quantity as written in the file ("-528.0 ft"), for messages.
+  std::string raw(std::string_view k) const {
+    auto it = raw_.find(std::string(k));
+    return it == raw_.end() ? std::string() : it->second;
+  }
 
  private:
   Diagnostics& d_;
@@ -225,6 +233,7 @@ class Section {
   std::string name_;
   int line_;
   std::vector<std::string> known_;
+  std::map<std::string, std::string> raw_;
 };
 
 Section section(Diagnostics& d, Section& parent, const toml::table& root, std::string_view name,
@@ -242,10 +251,12 @@ Section section(Diagnostics& d, Section& parent, const toml::table& root, std::s
   return Section(d, n->as_table(), std::string(name), line_of(*n));
 }
 
-void require_positive(Diagnostics& d, const Section& s, std::string_view k, const std::optional<double>& v,
-                      std::string_view unit_note = "") {
-  if (v && !(*v > 0))
-    d.error(s.line(), s.key(k), fmt::format("must be positive{}, found {}", unit_note, *v));
+void require_positive(Diagnostics& d, const Section& s, std::string_view k, const std::optional<double>& v) {
+  if (!v || *v > 0) return;
+  const std::string raw = s.raw(k);
+  const auto it = d.key_lines_.find(s.key(k));
+  d.error(it == d.key_lines_.end() ? s.line() : it->second, s.key(k),
+          fmt::format("must be positive, found {}", raw.empty() ? fmt::format("{}", *v) : "\"" + raw + "\""));
 }
 
 void check_increasing(Diagnostics& d, const Section& s, std::string_view k, const std::vector<double>& v) {
@@ -429,6 +440,10 @@ ShipFile parse(const toml::table& root, Diagnostics& d) {
       res.finish();
       if (!ow.present()) d.error(0, "open_water", "missing section [open_water]; the X fit from [resistance] needs the propeller's KT and KQ");
       auto J = ow.numbers("J", true), KT = ow.numbers("KT", true), KQ = ow.numbers("KQ", true);
+      if (auto m = ow.number("max_extrapolation", false, "a distance in J (>= 0)")) {
+        if (*m < 0) d.error(ow.line(), ow.key("max_extrapolation"), fmt::format("must be >= 0, found {}", *m));
+        else prop.max_extrapolation = *m;
+      }
       const auto method = ow.choice("interpolation", false, {"quartic-in-J2", "linear", "lagrange3", "lagrange4", "natural-spline"});
       if (method) {
         for (auto m : {Interpolation::QuarticInJ2, Interpolation::Linear, Interpolation::Lagrange3,
@@ -461,10 +476,14 @@ ShipFile parse(const toml::table& root, Diagnostics& d) {
       if (exponent && law && *law != "torque_exponent")
         d.error(plant.line(), plant.key("torque_exponent"), fmt::format("only allowed with law = \"torque_exponent\", found law = \"{}\"", *law));
       plant.finish();
-      if (!pp.propeller_diameter) d.error(0, "propeller.diameter", "missing; the X fit from [resistance] needs the propeller diameter");
-      if (!wake) d.error(0, "propeller.wake_fraction", "missing; the X fit from [resistance] needs the wake fraction w");
-      if (!thrust_deduction) d.error(0, "propeller.thrust_deduction", "missing; the X fit from [resistance] needs the thrust deduction t");
-      if (!rho) d.error(0, "particulars.water_density", "missing; the X fit from [resistance] needs the water density");
+      // Absent keys only: a key that is present but wrong has had its message already.
+      auto needed = [&](bool have, const std::string& key, const char* what) {
+        if (!have && !d.key_lines_.count(key)) d.error(0, key, std::string("missing; the X fit from [resistance] needs ") + what);
+      };
+      needed(pp.propeller_diameter.has_value(), "propeller.diameter", "the propeller diameter");
+      needed(wake.has_value(), "propeller.wake_fraction", "the wake fraction w");
+      needed(thrust_deduction.has_value(), "propeller.thrust_deduction", "the thrust deduction t");
+      needed(rho.has_value(), "particulars.water_density", "the water density");
       prop.wake_fraction = wake.value_or(0);
       prop.thrust_deduction = thrust_deduction.value_or(0);
       prop.water_density = rho.value_or(1);
@@ -568,10 +587,19 @@ ShipFile parse(const toml::table& root, Diagnostics& d) {
   top.finish();
   d.throw_if_any();
   out.warnings = d.warnings_;
+  out.key_lines = d.key_lines_;
   return out;
 }
 
 }  // namespace
+
+InputError with_lines(const InputError& e, const ShipFile& file) {
+  std::vector<InputProblem> problems = e.problems();
+  for (auto& p : problems)
+    if (p.line == 0)
+      if (auto it = file.key_lines.find(p.key); it != file.key_lines.end()) p.line = it->second;
+  return InputError(problems);
+}
 
 ShipFile parse_ship_file(std::string_view text, const std::string& name) {
   Diagnostics d(name);

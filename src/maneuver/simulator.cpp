@@ -34,27 +34,37 @@ void Simulator::record() {
   trajectory_.push(s);
 }
 
-std::string Simulator::check_state() const {
-  auto describe = [&] {
+std::string Simulator::check_state(const State& x, double t) const {
+  auto describe = [&](const State& s, double at) {
     return fmt::format("u = {:.4g} m/s, v = {:.4g} m/s, r = {:.4g} deg/s, heading {:.1f} deg, "
                        "rudder {:.2f} deg",
-                       x_.u, x_.v, units::deg(x_.r), units::deg(x_.psi),
-                       units::deg(rudder_.angle(t_)));
+                       s.u, s.v, units::deg(s.r), units::deg(s.psi), units::deg(rudder_.angle(at)));
   };
-  if (!x_.finite())
-    return fmt::format("the state became non-finite at t = {:.1f} s ({}); likely cause: a "
-                       "coefficient of wrong sign or magnitude makes the motion blow up",
-                       t_, describe());
-  if (!(x_.u > 0))
+  if (!x.finite())
+    return fmt::format("the state became non-finite between t = {:.1f} s and {:.1f} s (last finite "
+                       "state: {}); likely cause: a coefficient of wrong sign or magnitude makes "
+                       "the motion blow up",
+                       t_, t, describe(x_, t_));
+  if (!(x.u > 0))
     return fmt::format("the forward speed is no longer positive at t = {:.1f} s ({}); the model "
                        "is expanded about forward motion and means nothing there; likely cause: "
                        "X coefficients (resistance/propulsion) or XVR, XRR of wrong sign",
-                       t_, describe());
-  if (std::abs(x_.v) > x_.u)
+                       t, describe(x, t));
+  if (x.u > 2 * model_.approach_speed())
+    return fmt::format("the forward speed grew past twice the approach speed at t = {:.1f} s ({}); "
+                       "likely cause: X coefficients of wrong sign (XU must be negative) or a "
+                       "motion that has blown up",
+                       t, describe(x, t));
+  if (std::abs(x.r) * model_.length() > 2 * x.u)
+    return fmt::format("the turning radius fell below half the ship length at t = {:.1f} s ({}); "
+                       "|r L/u| > 2 is far outside the captive-model tests; likely cause: the ship "
+                       "is violently unstable or an N coefficient has the wrong sign",
+                       t, describe(x, t));
+  if (std::abs(x.v) > x.u)
     return fmt::format("the drift angle exceeds 45 deg at t = {:.1f} s ({}); |v/u| > 1 is far "
                        "outside the range of the captive-model tests; likely cause: the ship is "
                        "strongly unstable or a Y/N coefficient has the wrong sign",
-                       t_, describe());
+                       t, describe(x, t));
   return {};
 }
 
@@ -71,10 +81,10 @@ RunResult Simulator::run_classic(double t_end, const Witness& witness, const Sto
     const StateVector next = classic_euler_step(x_.vector(), dt, [&](double u, double v, double r) {
       return model_.accelerations(u, v, r, delta_end);
     });
+    if (auto problem = check_state(State::from(next), t_ + dt); !problem.empty())
+      return {RunStatus::Diverged, t_ + dt, problem};
     t_ += dt;
     x_ = State::from(next);
-    if (auto problem = check_state(); !problem.empty())
-      return {RunStatus::Diverged, t_, problem};
     record();
     if (witness) {
       const double g = witness(t_, x_);
@@ -110,6 +120,8 @@ RunResult Simulator::run_adaptive(double t_end, const Witness& witness, const St
       t_new = limit;
       initialize = true;
     }
+    if (auto problem = check_state(State::from(x1), t_new); !problem.empty())
+      return {RunStatus::Diverged, t_new, problem};
     if (witness) {
       const double g1 = witness(t_new, State::from(x1));
       if (g_prev < 0 && g1 >= 0) {
@@ -140,8 +152,6 @@ RunResult Simulator::run_adaptive(double t_end, const Witness& witness, const St
     }
     t_ = t_new;
     x_ = State::from(x1);
-    if (auto problem = check_state(); !problem.empty())
-      return {RunStatus::Diverged, t_, problem};
     record();
     if (stop && stop(trajectory_)) return {RunStatus::ConditionMet, t_, {}};
   }

@@ -56,17 +56,30 @@ XFitResult fit_x_coefficients(const PropulsionData& data, double length, double 
 
   XFitResult out;
   out.interpolation = interpolation;
+  const double j_low = ow.kt.min_x() - data.max_extrapolation;
+  const double j_high = ow.kt.max_x() + data.max_extrapolation;
+  const std::string hint =
+      data.max_extrapolation > 0
+          ? fmt::format(" even with open_water.max_extrapolation = {}", data.max_extrapolation)
+          : std::string("; extend the table, or allow reading beyond it with open_water.max_extrapolation");
+  auto note_extrapolation = [&](double J, double speed) {
+    if (J < ow.kt.min_x() || J > ow.kt.max_x())
+      out.warnings.push_back(fmt::format(
+          "open-water curves extrapolated to J = {:.4f} at {:.2f} kn (table J {} to {})", J,
+          speed / units::kKnot, ow.kt.min_x(), ow.kt.max_x()));
+  };
   out.thrust0 = r0 / (1 - t);
   const double ua0 = u0 * (1 - w);
   // KT(J) rho n^2 D^4 = T0 with n = ua/(J D):  KT(J) rho ua^2 D^2 / J^2 - T0 = 0.
   auto thrust_gap = [&](double J) { return ow.kt(J) * rho * ua0 * ua0 * D * D / (J * J) - out.thrust0; };
-  const auto J0 = bisect(thrust_gap, ow.kt.min_x(), ow.kt.max_x());
+  const auto J0 = bisect(thrust_gap, j_low, j_high);
   if (!J0)
     throw problem("open_water.J",
                   fmt::format("the open-water table (J {} to {}) does not reach the approach "
-                              "operating point: thrust {:.0f} N is not met for any listed J",
-                              ow.kt.min_x(), ow.kt.max_x(), out.thrust0));
+                              "operating point: thrust {:.0f} N is not met for any J{}",
+                              ow.kt.min_x(), ow.kt.max_x(), out.thrust0, hint));
   out.J0 = *J0;
+  note_extrapolation(out.J0, u0);
   out.n0 = ua0 / (out.J0 * D);
   out.torque0 = ow.kq(out.J0) * rho * out.n0 * out.n0 * std::pow(D, 5);
 
@@ -81,11 +94,11 @@ XFitResult fit_x_coefficients(const PropulsionData& data, double length, double 
     double J;
     if (data.plant.constant_rpm) {
       J = ua / (out.n0 * D);
-      if (!ow.kq.covers(J))
+      if (J < j_low || J > j_high)
         throw problem("open_water.J",
                       fmt::format("at {:.2f} kn with constant rpm the advance ratio is J = {:.4f}, "
-                                  "outside the open-water table (J {} to {})",
-                                  row.speed / units::kKnot, J, ow.kq.min_x(), ow.kq.max_x()));
+                                  "outside the open-water table (J {} to {}){}",
+                                  row.speed / units::kKnot, J, ow.kq.min_x(), ow.kq.max_x(), hint));
     } else {
       // Q(n, u)/Q0 = (n/n0)^TYPE, in terms of J (n = ua/(J D)).
       const double type = data.plant.torque_exponent;
@@ -93,14 +106,15 @@ XFitResult fit_x_coefficients(const PropulsionData& data, double length, double 
         const double nn = ua / (j * D);
         return ow.kq(j) * rho * nn * nn * std::pow(D, 5) / out.torque0 - std::pow(nn / out.n0, type);
       };
-      const auto root = bisect(torque_gap, ow.kq.min_x(), ow.kq.max_x());
+      const auto root = bisect(torque_gap, j_low, j_high);
       if (!root)
         throw problem("open_water.J",
                       fmt::format("at {:.2f} kn the power-plant law (TYPE = {}) has no operating "
-                                  "point inside the open-water table (J {} to {})",
-                                  row.speed / units::kKnot, type, ow.kq.min_x(), ow.kq.max_x()));
+                                  "point inside the open-water table (J {} to {}){}",
+                                  row.speed / units::kKnot, type, ow.kq.min_x(), ow.kq.max_x(), hint));
       J = *root;
     }
+    note_extrapolation(J, row.speed);
     row.advance_ratio = J;
     row.revolutions = ua / (J * D);
     row.thrust = ow.kt(J) * rho * row.revolutions * row.revolutions * std::pow(D, 4);

@@ -117,6 +117,7 @@ std::string plant_sentence(const PowerPlant& plant) {
 std::string text_report(const Prediction& p) {
   const Printing pr(p.ship.display.imperial);
   const bool classic = p.options.integrator.kind == IntegratorKind::Classic;
+  const bool at_steps = p.options.events == EventLocation::FirstSample;
   Pages pages(p.ship.title);
   std::vector<std::pair<std::string, int>> contents;
   const auto& pp = p.ship.particulars;
@@ -150,7 +151,7 @@ std::string text_report(const Prediction& p) {
   item("TIME LAG OF RUDDER SYSTEM", p.ship.steering.time_lag, 1.0, "SEC");
   item("MAXIMUM RUDDER ANGLE", p.ship.steering.max_angle, units::kDegree, "DEG");
   pages.line("");
-  pages.line(fmt::format("  INTEGRATION: {}", classic ? "CLASSIC (1965) SEMI-IMPLICIT EULER, STEP 1 SEC"
+  pages.line(fmt::format("  INTEGRATION: {}", classic ? fmt::format("CLASSIC (1965) SEMI-IMPLICIT EULER, STEP {:g} SEC", p.options.integrator.classic_step)
                                                       : fmt::format("ADAPTIVE DORMAND-PRINCE 5(4), REL. TOL. {:.0e}",
                                                                     p.options.integrator.rel_tol)));
   pages.line(fmt::format("  NON-DIMENSIONAL BY: {}", p.ship.scaling == SpeedScaling::ForwardSpeed
@@ -257,7 +258,7 @@ std::string text_report(const Prediction& p) {
   if (!p.turning_parameters.empty()) {
     contents.emplace_back("TURNING CIRCLE PARAMETERS", pages.begin("turning parameters"));
     pages.line("TURNING CIRCLE PARAMETERS");
-    pages.line(classic ? "(DISTANCES TRUNCATED TO WHOLE UNITS AS XPMC PRINTED THEM; TIMES AT THE FIRST STEP REACHED)"
+    pages.line(at_steps ? "(DISTANCES TRUNCATED TO WHOLE UNITS AS XPMC PRINTED THEM; TIMES AT THE FIRST STEP REACHED)"
                        : "(EVENTS LOCATED BETWEEN INTEGRATION STEPS)");
     pages.line("");
     pages.line(fmt::format("{:>8}{:>10}{:>10}{:>10}{:>10}{:>9}{:>9}{:>10}{:>10}{:>9}{:>9}", "RUDDER", "ADVANCE",
@@ -273,11 +274,11 @@ std::string text_report(const Prediction& p) {
     auto dist = [&](const std::optional<double>& x, bool truncate = true) {
       if (!x) return fmt::format("{:>10}", "-");
       const double value = *x / pr.length;
-      return fmt::format("{:10.0f}", classic && truncate ? std::trunc(value) : std::round(value));
+      return fmt::format("{:10.0f}", at_steps && truncate ? std::trunc(value) : std::round(value));
     };
     auto time = [&](const std::optional<double>& t) {
       if (!t) return fmt::format("{:>9}", "-");
-      return classic ? fmt::format("{:9.0f}", *t) : fmt::format("{:9.1f}", *t);
+      return at_steps ? fmt::format("{:9.0f}", *t) : fmt::format("{:9.1f}", *t);
     };
     for (const TurningResult& t : p.turning_parameters) {
       const TurningParameters& q = t.parameters;

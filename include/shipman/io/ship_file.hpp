@@ -2,10 +2,12 @@
 /// Reading a ship file (TOML, docs/ship-file.md) into validated, SI-unit plain data.
 
 #include <filesystem>
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "shipman/core/errors.hpp"
 #include "shipman/model/ship.hpp"
 #include "shipman/prediction.hpp"
 
@@ -17,7 +19,12 @@ struct ShipFile {
   bool maneuvers_given = false;        ///< false when [maneuvers] is absent
   std::optional<Interpolation> interpolation;  ///< [open_water] interpolation, if given
   std::vector<std::string> warnings;   ///< plausible but suspicious data
+  std::map<std::string, int> key_lines;  ///< line of every key read ("open_water.J" -> 41)
 };
+
+/// `e` with the line of each problem filled in from `file.key_lines` where it was unknown
+/// (for problems found after loading, e.g. by the X fit).
+InputError with_lines(const InputError& e, const ShipFile& file);
 
 /// Reads and validates a ship file. Throws InputError listing every problem found, each
 /// with file, line and key; nothing is half-read.

@@ -59,7 +59,7 @@ class Simulator {
 
  private:
   void record();
-  std::string check_state() const;
+  std::string check_state(const State& x, double t) const;
   RunResult run_classic(double t_end, const Witness& witness, const StopCondition& stop);
   RunResult run_adaptive(double t_end, const Witness& witness, const StopCondition& stop);
 

@@ -47,6 +47,9 @@ struct PropulsionData {
   double thrust_deduction = 0;           ///< t
   double water_density = 0;              ///< rho [kg/m^3]
   PowerPlant plant;
+  /// How far beyond the open-water table's J range the fit may read the curves (in J);
+  /// 0: not at all (an operating point outside the table is an error).
+  double max_extrapolation = 0;
 };
 
 /// Steering gear (MODEL.md section 8).

@@ -2,6 +2,7 @@
 /// X coefficients from resistance and propeller data: MODEL.md section 6, the report's
 /// equations (20)-(23) and its page 2.
 
+#include <string>
 #include <vector>
 
 #include "shipman/model/ship.hpp"
@@ -33,12 +34,14 @@ struct XFitResult {
   double X0 = 0, XU = 0, XUU = 0, XUUU = 0;  ///< fitted coefficients (non-dimensional)
   std::vector<XFitRow> rows;
   Interpolation interpolation = Interpolation::QuarticInJ2;
+  std::vector<std::string> warnings;  ///< e.g. how far the open-water table was extrapolated
 };
 
 /// Fits X' = X0 + XU du' + XUU du'^2 + XUUU du'^3 by least squares over the EHP speeds.
 /// `length` L [m], `approach_speed` u0 [m/s], `diameter` D [m].
 /// Throws InputError (naming `source_file` and the table) when the approach speed is
-/// outside the EHP table, or an operating point needs J outside the open-water table.
+/// outside the EHP table, or an operating point needs J outside the open-water table
+/// by more than `data.max_extrapolation`.
 XFitResult fit_x_coefficients(const PropulsionData& data, double length, double approach_speed,
                               double diameter, Interpolation interpolation,
                               const std::string& source_file = "");

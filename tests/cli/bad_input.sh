@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# Usage: bad_input.sh SHIPMAN FILE REGEX
+# The bad ship file must fail with exit 1, one message matching REGEX, and write nothing.
+set -u
+exe=$1; file=$2; regex=$3
+out_dir=$(mktemp -d); trap 'rm -rf "$out_dir"' EXIT
+out=$("$exe" predict "$file" -o "$out_dir/out" 2>&1); code=$?
+fail() { printf '%s\n--- output:\n%s\n' "$1" "$out"; exit 1; }
+[ "$code" -eq 1 ] || fail "expected exit 1, got $code"
+printf '%s\n' "$out" | grep -Eq -- "$regex" || fail "message does not match /$regex/"
+[ ! -e "$out_dir/out" ] || fail "an output directory was created for bad input"
+printf '%s\n' "$out"
+exit 0

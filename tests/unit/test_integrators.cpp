@@ -1,0 +1,128 @@
+// Integrators: the classic step's order of operations, Dormand-Prince accuracy, located
+// events, and convergence on the real maneuver (MODEL.md section 5).
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "../support/reference.hpp"
+#include "shipman/core/units.hpp"
+#include "shipman/integrate/classic_euler.hpp"
+#include "shipman/integrate/dopri5.hpp"
+#include "shipman/io/ship_file.hpp"
+#include "shipman/prediction.hpp"
+
+using namespace shipman;
+
+TEST(ClassicEuler, OrderOfOperationsOfThe1965Step) {
+  const StateVector x{10.0, 0.0, 0.0, 0.0, 5.0, -1.0};
+  const StateVector n = classic_euler_step(x, 1.0, [](double, double, double) {
+    return std::array<double, 3>{1.0, 2.0, 0.1};
+  });
+  EXPECT_DOUBLE_EQ(n[kU], 11.0);
+  EXPECT_DOUBLE_EQ(n[kV], 2.0);
+  EXPECT_DOUBLE_EQ(n[kR], 0.1);
+  EXPECT_DOUBLE_EQ(n[kPsi], 0.1);  // heading from the NEW yaw rate
+  // position from the new u, v and the new heading
+  EXPECT_DOUBLE_EQ(n[kX0], 5.0 + 11.0 * std::cos(0.1) - 2.0 * std::sin(0.1));
+  EXPECT_DOUBLE_EQ(n[kY0], -1.0 + 11.0 * std::sin(0.1) + 2.0 * std::cos(0.1));
+}
+
+TEST(DenseDopri5, HarmonicOscillatorAndDenseOutput) {
+  // x'' = -x in components 0 and 1: x = cos t.
+  DenseDopri5 s(1e-11, 1e-11, 0.5);
+  const DenseDopri5::System f = [](const StateVector& x, StateVector& d, double) {
+    d = {x[1], -x[0], 0, 0, 0, 0};
+  };
+  s.initialize({1, 0, 0, 0, 0, 0}, 0.0, 0.1);
+  double worst = 0, worst_dense = 0;
+  while (s.current_time() < 60) {
+    const auto [t0, t1] = s.do_step(f);
+    worst = std::max(worst, std::abs(s.current_state()[0] - std::cos(t1)));
+    const double tm = 0.5 * (t0 + t1);
+    worst_dense = std::max(worst_dense, std::abs(s.state_at(tm)[0] - std::cos(tm)));
+  }
+  EXPECT_LT(worst, 1e-8);
+  EXPECT_LT(worst_dense, 1e-8);
+}
+
+namespace {
+
+const ShipFile& mariner() {
+  static const ShipFile f = load_ship_file(test::mariner_path());
+  return f;
+}
+
+TurningParameters turn35(const PredictionOptions& o) {
+  PredictionSpec spec;
+  spec.turning_parameter_rudders = {units::rad(35.0)};
+  return predict(mariner().ship, spec, o).turning_parameters.front().parameters;
+}
+
+}  // namespace
+
+TEST(Simulator, AdaptiveLocatesTheHeadingEventExactly) {
+  const Prediction p = predict(mariner().ship, [] {
+    PredictionSpec s;
+    s.turning_circle_rudders = {units::rad(-20.0)};
+    s.turning_heading_change = units::rad(200.0);
+    return s;
+  }(), PredictionOptions{});
+  const Trajectory& tr = p.turning_circles.front().run.trajectory;
+  EXPECT_NEAR(units::deg(tr.back().x.psi), 200.0, 1e-7);  // the run ends exactly at the event
+}
+
+TEST(Convergence, ClassicStepConvergesAtFirstOrderToTheAdaptiveResult) {
+  PredictionOptions accurate;
+  accurate.integrator.rel_tol = accurate.integrator.abs_tol = 1e-11;
+  const double reference = *turn35(accurate).tactical_diameter;
+  double previous_error = 0;
+  for (double dt : {0.5, 0.25, 0.125}) {
+    PredictionOptions o;
+    o.integrator.kind = IntegratorKind::Classic;
+    o.integrator.classic_step = dt;
+    // Interpolated events so that the comparison measures the integration error only.
+    TurningParameters q = turn35(o);
+    const double error = std::abs(*q.tactical_diameter - reference);
+    if (previous_error > 0) {
+      const double ratio = previous_error / error;
+      EXPECT_GT(ratio, 1.6) << "dt " << dt;  // first order: halving dt halves the error
+      EXPECT_LT(ratio, 2.6) << "dt " << dt;
+    }
+    previous_error = error;
+  }
+}
+
+TEST(Convergence, DefaultIntegratorIsConvergedToACentimetre) {
+  // Tightening the default tolerance (1e-9) tenfold, or halving the largest step, changes
+  // every turning parameter by less than 1 cm and 1 ms, and the zig-zag overshoots by less
+  // than 1e-4 deg.
+  const PredictionOptions base;
+  PredictionOptions tight = base;
+  tight.integrator.rel_tol = tight.integrator.abs_tol = base.integrator.rel_tol / 10;
+  PredictionOptions halved = base;
+  halved.integrator.max_step = base.integrator.max_step / 2;
+  PredictionSpec spec;
+  spec.turning_parameter_rudders = {units::rad(10.0), units::rad(35.0)};
+  spec.zigzags = {{units::rad(20.0), units::rad(20.0), -1, 550.0}};
+  const Prediction a = predict(mariner().ship, spec, base);
+  for (const PredictionOptions& other : {tight, halved}) {
+    const Prediction b = predict(mariner().ship, spec, other);
+    for (std::size_t i = 0; i < a.turning_parameters.size(); ++i) {
+      const auto& p = a.turning_parameters[i].parameters;
+      const auto& q = b.turning_parameters[i].parameters;
+      EXPECT_NEAR(*p.advance_90, *q.advance_90, 0.01);
+      EXPECT_NEAR(*p.transfer_90, *q.transfer_90, 0.01);
+      EXPECT_NEAR(*p.tactical_diameter, *q.tactical_diameter, 0.01);
+      EXPECT_NEAR(*p.max_advance, *q.max_advance, 0.01);
+      EXPECT_NEAR(*p.max_transfer, *q.max_transfer, 0.01);
+      EXPECT_NEAR(*p.time_90, *q.time_90, 0.001);
+      EXPECT_NEAR(*p.time_180, *q.time_180, 0.001);
+      EXPECT_NEAR(*p.steady_radius, *q.steady_radius, 0.01);
+    }
+    const auto& za = a.zigzags.front().measures.overshoots;
+    const auto& zb = b.zigzags.front().measures.overshoots;
+    ASSERT_EQ(za.size(), zb.size());
+    for (std::size_t i = 0; i < za.size(); ++i) EXPECT_NEAR(units::deg(za[i]), units::deg(zb[i]), 1e-4);
+  }
+}
