@@ -1,5 +1,6 @@
 #include "shipman/prediction.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 
@@ -44,12 +45,13 @@ Prediction predict(const ShipData& ship, const PredictionSpec& spec,
   const double u0 = ship.approach_speed;
   if (ship.propulsion) {
     p.xfit = fit_x_coefficients(*ship.propulsion, L, u0, *ship.particulars.propeller_diameter,
-                                options.interpolation, source_file);
+                                options.interpolation, source_file, ship.particulars.propeller_count);
+    for (const auto& w : p.xfit->warnings)
+      if (std::find(p.warnings.begin(), p.warnings.end(), w) == p.warnings.end()) p.warnings.push_back(w);
     p.coefficients[Coef::X0] = p.xfit->X0;
     p.coefficients[Coef::XU] = p.xfit->XU;
     p.coefficients[Coef::XUU] = p.xfit->XUU;
     p.coefficients[Coef::XUUU] = p.xfit->XUUU;
-    for (const auto& w : p.xfit->warnings) p.warnings.push_back(w);
   }
   const AbkowitzModel model = prediction_model(p);
   const double neutral = model.neutral_rudder();

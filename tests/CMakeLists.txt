@@ -44,16 +44,16 @@ foreach(case_regex
     "unknown_key|unknown_key.toml:11: particulars.lenght_between_perpendiculars: unknown key \\(did you mean \"length_between_perpendiculars\"\\?\\)"
     "non_numeric|non_numeric.toml:70: coefficients.YV: expected a number, found the string"
     "non_finite|non_finite.toml:89: coefficients.NV: expected a finite number"
-    "ehp_not_increasing|ehp_not_increasing.toml:35: resistance.speed\\[2\\]: values must be strictly increasing"
-    "few_ehp_points|few_ehp_points.toml:35: resistance.speed: the cubic fit .* needs at least 4 speeds"
+    "ehp_not_increasing|ehp_not_increasing.toml:38: resistance.speed\\[2\\]: values must be strictly increasing"
+    "few_ehp_points|few_ehp_points.toml:38: resistance.speed: the cubic fit .* needs at least 4 speeds"
     "propeller_range|propeller_range.toml:42: open_water.J: at 7.00 kn .* no operating point inside the open-water table"
     "negative_length|negative_length.toml:11: particulars.length_between_perpendiculars: must be positive, found \"-528.0 ft\""
     "missing_unit|missing_unit.toml:11: particulars.length_between_perpendiculars: .*the unit is missing"
     "unknown_unit|unknown_unit.toml:23: propeller.diameter: unknown length unit \"yd\""
-    "thrust_deduction|thrust_deduction.toml:21: propeller.thrust_deduction: must be in \\[0, 1\\), found 1"
-    "mass_matrix|mass_matrix.toml:58: coefficients.YVDOT: the sway-yaw mass matrix must be positive definite"
+    "thrust_deduction|thrust_deduction.toml:27: propeller.thrust_deduction: must be in \\[0, 1\\), found 1"
+    "mass_matrix|mass_matrix.toml:88: coefficients.NRDOT: NRDOT = Iz. - Nrdot. must be positive, found -82.9"
     "bad_toml|bad_toml.toml:46: not valid TOML"
-    "rudder_beyond_max|rudder_beyond_max.toml:107: maneuvers.zigzag\\[0\\].rudder_deg: rudder angle 45 deg exceeds")
+    "rudder_beyond_max|rudder_beyond_max.toml:112: maneuvers.zigzag\\[0\\].rudder_deg: rudder angle 45 deg exceeds")
   string(REPLACE "|" ";" parts "${case_regex}")
   list(GET parts 0 case)
   list(GET parts 1 regex)

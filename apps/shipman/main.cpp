@@ -2,6 +2,8 @@
 // messages and exit codes (in one place: main). Holds no physics.
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fmt/format.h>
@@ -142,8 +144,8 @@ int run_predict(const PredictArgs& a) {
       if (a.spiral_dsm.size() != 4)
         throw InputError({{"", 0, "--spiral-dsm", fmt::format("expected 4 angles DSM1..DSM4, found {}", a.spiral_dsm.size())}});
       for (std::size_t i = 0; i < 4; ++i) {
-        if (std::abs(units::rad(a.spiral_dsm[i])) > max_angle + 1e-12 || (i > 0 && !(a.spiral_dsm[i] < a.spiral_dsm[i - 1])))
-          throw InputError({{"", 0, "--spiral-dsm", "angles must decrease and stay within the maximum rudder angle"}});
+        if (std::abs(units::rad(a.spiral_dsm[i])) > max_angle + 1e-12)
+          throw InputError({{"", 0, "--spiral-dsm", "angles must stay within the maximum rudder angle"}});
         s.dsm[i] = units::rad(a.spiral_dsm[i]);
       }
     }
@@ -151,15 +153,16 @@ int run_predict(const PredictArgs& a) {
       if (a.spiral_dsmd.size() != 3)
         throw InputError({{"", 0, "--spiral-dsmd", fmt::format("expected 3 steps DSMD1..DSMD3, found {}", a.spiral_dsmd.size())}});
       for (std::size_t i = 0; i < 3; ++i) {
-        if (!(a.spiral_dsmd[i] > 0)) throw InputError({{"", 0, "--spiral-dsmd", "steps must be positive"}});
         s.dsmd[i] = units::rad(a.spiral_dsmd[i]);
       }
     }
     if (a.spiral_max_step_time > 0) s.max_step_time = a.spiral_max_step_time;
+    if (const std::string why = spiral_spec_problem(s); !why.empty())
+      throw InputError({{"", 0, "--spiral-dsm/--spiral-dsmd", why}});
     spec.spiral = s;
   }
 
-  const Prediction p = [&] {
+  Prediction p = [&] {
     try {
       return predict(file.ship, spec, options, a.ship_file);
     } catch (const InputError& e) {
@@ -167,6 +170,7 @@ int run_predict(const PredictArgs& a) {
     }
   }();
   for (const auto& w : p.warnings) std::cerr << "shipman: warning: " << w << "\n";
+  p.warnings.insert(p.warnings.begin(), file.warnings.begin(), file.warnings.end());
   const std::string report = text_report(p);
   const auto json = results_json(p);
 
@@ -180,15 +184,23 @@ int run_predict(const PredictArgs& a) {
     if (ec) throw OutputError(fmt::format("cannot create output directory {}: {}", dir.string(), ec.message()));
     // Everything is rendered before the first file is written; each file is atomic.
     std::vector<std::pair<fs::path, std::string>> files;
-    files.emplace_back(dir / "report.txt", report);
-    files.emplace_back(dir / "results.json", json.dump(1) + "\n");
+    auto add = [&](std::string name, std::string content) {
+      // Two maneuvers with the same name (the same zig-zag twice) get _2, _3, ...
+      const auto stem = fs::path(name).stem().string(), ext = fs::path(name).extension().string();
+      for (int k = 2; std::any_of(files.begin(), files.end(), [&](const auto& f) { return f.first == dir / name; }); ++k)
+        name = fmt::format("{}_{}{}", stem, k, ext);
+      files.emplace_back(dir / name, std::move(content));
+    };
+    add("report.txt", report);
+    add("results.json", json.dump(1) + "\n");
     for (const auto& t : p.turning_circles)
-      files.emplace_back(dir / fmt::format("turning_{}.csv", angle_tag(t.run.command)), history_csv(t.run.trajectory));
+      add(fmt::format("turning_{}.csv", angle_tag(t.run.command)), history_csv(t.run.trajectory));
     for (const auto& z : p.zigzags)
-      files.emplace_back(dir / fmt::format("zigzag_{:g}_{:g}_{}.csv", units::deg(z.run.spec.rudder),
-                                           units::deg(z.run.spec.heading), z.run.spec.first_side < 0 ? "starboard" : "port"),
-                         history_csv(z.run.trajectory));
-    if (p.spiral) files.emplace_back(dir / "spiral.csv", history_csv(p.spiral->run.trajectory));
+      add(fmt::format("zigzag_{:g}_{:g}_{}.csv", std::round(units::deg(z.run.spec.rudder) * 1e6) / 1e6,
+                      std::round(units::deg(z.run.spec.heading) * 1e6) / 1e6,
+                      z.run.spec.first_side < 0 ? "starboard" : "port"),
+          history_csv(z.run.trajectory));
+    if (p.spiral) add("spiral.csv", history_csv(p.spiral->run.trajectory));
     for (const auto& [path, content] : files) write_file_atomically(path, content);
     if (!a.quiet) {
       std::cerr << fmt::format("shipman: wrote {} files to {}/:", files.size(), dir.string());
@@ -198,6 +210,7 @@ int run_predict(const PredictArgs& a) {
   }
   bool failed = false;
   for (const auto& t : p.turning_parameters) failed |= !t.run.result.ok();
+  for (const auto& t : p.turning_circles) failed |= !t.run.result.ok();
   for (const auto& z : p.zigzags) failed |= !z.run.result.ok();
   if (p.spiral) failed |= !p.spiral->run.result.ok();
   if (failed) {
@@ -210,6 +223,13 @@ int run_predict(const PredictArgs& a) {
 int run_check(const std::string& path) {
   const ShipFile file = load_ship_file(path);
   for (const auto& w : file.warnings) std::cerr << "shipman: warning: " << w << "\n";
+  // The X fit and the stability, without maneuvers: catches what only the data show.
+  try {
+    const Prediction p = predict(file.ship, PredictionSpec{}, PredictionOptions{}, path);
+    for (const auto& w : p.warnings) std::cerr << "shipman: warning: " << w << "\n";
+  } catch (const InputError& e) {
+    throw with_lines(e, file);
+  }
   std::cout << fmt::format("{}: OK: \"{}\", L = {:.2f} m, u0 = {:.2f} kn, {} X fit\n", path, file.ship.title,
                            file.ship.particulars.length_between_perpendiculars, file.ship.approach_speed / units::kKnot,
                            file.ship.propulsion ? "with" : "without");

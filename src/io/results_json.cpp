@@ -10,7 +10,12 @@ namespace {
 using nlohmann::ordered_json;
 using units::deg;
 
-ordered_json number(double v) { return std::isfinite(v) ? ordered_json(v) : ordered_json(nullptr); }
+ordered_json number(double v) {
+  if (!std::isfinite(v)) return nullptr;
+  return v == 0 ? 0.0 : v;  // no -0
+}
+/// An angle that was given in whole or decimal degrees: 15, not 14.999999999999998.
+ordered_json given_degrees(double radians) { return number(std::round(deg(radians) * 1e9) / 1e9); }
 ordered_json number(const std::optional<double>& v, double scale = 1.0) {
   return v ? number(*v * scale) : ordered_json(nullptr);
 }
@@ -23,19 +28,14 @@ ordered_json numbers(const std::vector<double>& v, double scale = 1.0) {
   return a;
 }
 
-std::string status_name(RunStatus s) {
-  switch (s) {
-    case RunStatus::EventReached: return "completed";
-    case RunStatus::TimeLimit: return "time_limit";
-    case RunStatus::ConditionMet: return "completed";
-    case RunStatus::Diverged: return "failed";
-  }
-  return "?";
-}
-
-ordered_json run_status(const RunResult& r) {
+/// "completed", "failed", or "time_limit" when a run that should end on an event
+/// (a turn reaching its heading change) ran out of time instead. A zig-zag ends on its
+/// duration, so for it a time limit is completion.
+ordered_json run_status(const RunResult& r, bool time_limit_completes = false) {
   ordered_json j;
-  j["status"] = status_name(r.status);
+  const bool completed = r.status == RunStatus::EventReached || r.status == RunStatus::ConditionMet ||
+                         (r.status == RunStatus::TimeLimit && time_limit_completes);
+  j["status"] = r.status == RunStatus::Diverged ? "failed" : completed ? "completed" : "time_limit";
   if (!r.message.empty()) j["message"] = r.message;
   return j;
 }
@@ -145,7 +145,7 @@ ordered_json results_json(const Prediction& p) {
     for (const TurningResult& t : p.turning_parameters) {
       const TurningParameters& q = t.parameters;
       ordered_json row;
-      row["rudder_deg"] = number(deg(q.rudder));
+      row["rudder_deg"] = given_degrees(q.rudder);
       row["advance_90_m"] = number(q.advance_90);
       row["transfer_90_m"] = number(q.transfer_90);
       row["max_advance_m"] = number(q.max_advance);
@@ -165,7 +165,7 @@ ordered_json results_json(const Prediction& p) {
     ordered_json circles = ordered_json::array();
     for (const TurningResult& t : p.turning_circles) {
       ordered_json c;
-      c["rudder_deg"] = number(deg(t.run.command));
+      c["rudder_deg"] = given_degrees(t.run.command);
       c["run"] = run_status(t.run.result);
       c["history"] = history_json(t.run.trajectory);
       circles.push_back(std::move(c));
@@ -176,15 +176,15 @@ ordered_json results_json(const Prediction& p) {
     ordered_json zz = ordered_json::array();
     for (const ZigzagResult& z : p.zigzags) {
       ordered_json o;
-      o["rudder_deg"] = number(deg(z.run.spec.rudder));
-      o["heading_deg"] = number(deg(z.run.spec.heading));
-      o["first_rudder_deg"] = number(deg(z.run.spec.first_side * z.run.spec.rudder));
+      o["rudder_deg"] = given_degrees(z.run.spec.rudder);
+      o["heading_deg"] = given_degrees(z.run.spec.heading);
+      o["first_rudder_deg"] = given_degrees(z.run.spec.first_side * z.run.spec.rudder);
       o["overshoots_deg"] = numbers(z.measures.overshoots, 1.0 / units::kDegree);
       o["overshoot_times_s"] = numbers(z.measures.overshoot_times);
       o["execute_times_s"] = numbers(z.run.execute_times);
       o["reach_times_s"] = numbers(z.measures.reach_times);
       o["period_s"] = number(z.measures.period);
-      o["run"] = run_status(z.run.result);
+      o["run"] = run_status(z.run.result, true);
       o["history"] = history_json(z.run.trajectory);
       zz.push_back(std::move(o));
     }
@@ -194,7 +194,7 @@ ordered_json results_json(const Prediction& p) {
     ordered_json steps = ordered_json::array();
     for (const SpiralPoint& s : p.spiral->points) {
       ordered_json row;
-      row["rudder_deg"] = number(deg(s.rudder));
+      row["rudder_deg"] = given_degrees(s.rudder);
       row["steady_yaw_rate_deg_s"] = number(deg(s.steady_yaw_rate));
       row["time_to_steady_s"] = number(s.time_to_steady);
       row["speed_kn"] = number(s.speed / units::kKnot);
@@ -205,7 +205,8 @@ ordered_json results_json(const Prediction& p) {
     }
     ordered_json s;
     s["steps"] = steps;
-    s["run"] = run_status(p.spiral->run.result);
+    // Each step's own end is in "steady"; the spiral as a whole completed unless it failed.
+    s["run"] = run_status(p.spiral->run.result, true);
     j["spiral"] = s;
   } else {
     j["spiral"] = nullptr;

@@ -91,6 +91,11 @@ class Section {
 
   bool present() const { return table_ != nullptr; }
   int line() const { return line_; }
+  /// The line of key `k` when it is in the file, else the section's line.
+  int key_line(std::string_view k) const {
+    const auto it = d_.key_lines_.find(key(k));
+    return it == d_.key_lines_.end() ? line_ : it->second;
+  }
   std::string key(std::string_view k) const { return name_.empty() ? std::string(k) : name_ + "." + std::string(k); }
 
   const toml::node* node(std::string_view k, bool required, std::string_view expected) {
@@ -144,7 +149,8 @@ class Section {
   /// A quantity written as "VALUE UNIT", e.g. "528.0 ft"; returned in SI.
   std::optional<double> quantity(std::string_view k, Dimension dim, bool required) {
     const std::string expected =
-        fmt::format("a {} written as \"VALUE UNIT\" with UNIT one of {}", units::dimension_name(dim),
+        fmt::format("{} {} written as \"VALUE UNIT\" with UNIT one of {}",
+                    units::dimension_name(dim)[0] == 'a' ? "an" : "a", units::dimension_name(dim),
                     units::known_units(dim));
     const toml::node* n = node(k, required, expected);
     if (!n) return std::nullopt;
@@ -254,15 +260,14 @@ Section section(Diagnostics& d, Section& parent, const toml::table& root, std::s
 void require_positive(Diagnostics& d, const Section& s, std::string_view k, const std::optional<double>& v) {
   if (!v || *v > 0) return;
   const std::string raw = s.raw(k);
-  const auto it = d.key_lines_.find(s.key(k));
-  d.error(it == d.key_lines_.end() ? s.line() : it->second, s.key(k),
+  d.error(s.key_line(k), s.key(k),
           fmt::format("must be positive, found {}", raw.empty() ? fmt::format("{}", *v) : "\"" + raw + "\""));
 }
 
 void check_increasing(Diagnostics& d, const Section& s, std::string_view k, const std::vector<double>& v) {
   for (std::size_t i = 1; i < v.size(); ++i)
     if (!(v[i] > v[i - 1])) {
-      d.error(s.line(), fmt::format("{}[{}]", s.key(k), i),
+      d.error(s.key_line(k), fmt::format("{}[{}]", s.key(k), i),
               fmt::format("values must be strictly increasing, found {} after {}", v[i], v[i - 1]));
       return;
     }
@@ -317,7 +322,7 @@ ShipFile parse(const toml::table& root, Diagnostics& d) {
   {
     Section s = section(d, top, root, "propeller", false);
     if (auto c = s.number("count", false, "a whole number >= 1")) {
-      if (*c < 1 || std::floor(*c) != *c) d.error(s.line(), s.key("count"), fmt::format("expected a whole number >= 1, found {}", *c));
+      if (*c < 1 || std::floor(*c) != *c) d.error(s.key_line("count"), s.key("count"), fmt::format("expected a whole number >= 1, found {}", *c));
       pp.propeller_count = static_cast<int>(*c);
     }
     pp.propeller_diameter = s.quantity("diameter", Dimension::Length, false);
@@ -327,9 +332,9 @@ ShipFile parse(const toml::table& root, Diagnostics& d) {
     wake = s.number("wake_fraction", false);
     thrust_deduction = s.number("thrust_deduction", false);
     if (wake && !(*wake >= 0 && *wake < 1))
-      d.error(s.line(), s.key("wake_fraction"), fmt::format("must be in [0, 1), found {}", *wake));
+      d.error(s.key_line("wake_fraction"), s.key("wake_fraction"), fmt::format("must be in [0, 1), found {}", *wake));
     if (thrust_deduction && !(*thrust_deduction >= 0 && *thrust_deduction < 1))
-      d.error(s.line(), s.key("thrust_deduction"), fmt::format("must be in [0, 1), found {}", *thrust_deduction));
+      d.error(s.key_line("thrust_deduction"), s.key("thrust_deduction"), fmt::format("must be in [0, 1), found {}", *thrust_deduction));
     s.finish();
   }
   // [approach]
@@ -348,9 +353,9 @@ ShipFile parse(const toml::table& root, Diagnostics& d) {
     const auto max_angle = s.quantity("max_angle", Dimension::Angle, true);
     require_positive(d, s, "rate", rate);
     require_positive(d, s, "max_angle", max_angle);
-    if (lag && *lag < 0) d.error(s.line(), s.key("time_lag"), fmt::format("must be >= 0 s, found {}", *lag));
+    if (lag && *lag < 0) d.error(s.key_line("time_lag"), s.key("time_lag"), fmt::format("must be >= 0 s, found {}", *lag));
     if (max_angle && *max_angle > units::rad(90))
-      d.error(s.line(), s.key("max_angle"), fmt::format("must be at most 90 deg, found {:.1f} deg", units::deg(*max_angle)));
+      d.error(s.key_line("max_angle"), s.key("max_angle"), fmt::format("must be at most 90 deg, found {:.1f} deg", units::deg(*max_angle)));
     ship.steering = {rate.value_or(1), lag.value_or(0), max_angle.value_or(1)};
     s.finish();
   }
@@ -362,7 +367,7 @@ ShipFile parse(const toml::table& root, Diagnostics& d) {
     ship.scaling = scaling.value_or("forward_speed") == "total_speed" ? SpeedScaling::TotalSpeed
                                                                       : SpeedScaling::ForwardSpeed;
     if (auto sc = s.number("coefficient_scale", false)) {
-      if (!(*sc > 0)) d.error(s.line(), s.key("coefficient_scale"), fmt::format("must be positive, found {}", *sc));
+      if (!(*sc > 0)) d.error(s.key_line("coefficient_scale"), s.key("coefficient_scale"), fmt::format("must be positive, found {}", *sc));
       else scale = *sc;
     }
     if (auto iz = s.number("iz_prime", false)) ship.iz_prime = *iz;
@@ -387,13 +392,17 @@ ShipFile parse(const toml::table& root, Diagnostics& d) {
           d.error(s.line(), s.key(coefficient_name(c)), "missing; the mass matrix needs it (a positive number)");
       const auto& c = ship.coefficients;
       if (given.count(Coef::XUDOT) && !(c[Coef::XUDOT] > 0))
-        d.error(s.line(), s.key("XUDOT"), fmt::format("XUDOT = m' - Xudot' must be positive, found {}", c[Coef::XUDOT] / scale));
+        d.error(s.key_line("XUDOT"), s.key("XUDOT"), fmt::format("XUDOT = m' - Xudot' must be positive, found {}", c[Coef::XUDOT] / scale));
+      if (given.count(Coef::YVDOT) && !(c[Coef::YVDOT] > 0))
+        d.error(s.key_line("YVDOT"), s.key("YVDOT"), fmt::format("YVDOT = m' - Yvdot' must be positive, found {}", c[Coef::YVDOT] / scale));
+      if (given.count(Coef::NRDOT) && !(c[Coef::NRDOT] > 0))
+        d.error(s.key_line("NRDOT"), s.key("NRDOT"), fmt::format("NRDOT = Iz' - Nrdot' must be positive, found {}", c[Coef::NRDOT] / scale));
       const double det = c[Coef::YVDOT] * c[Coef::NRDOT] - c[Coef::YRDOT] * c[Coef::NVDOT];
-      if (given.count(Coef::YVDOT) && given.count(Coef::NRDOT) && !(det > 0 && c[Coef::YVDOT] > 0))
-        d.error(s.line(), s.key("YVDOT"),
+      if (c[Coef::YVDOT] > 0 && c[Coef::NRDOT] > 0 && !(det > 0))
+        d.error(s.key_line("YRDOT"), s.key("YRDOT"),
                 fmt::format("the sway-yaw mass matrix must be positive definite: YVDOT NRDOT - YRDOT NVDOT "
-                            "= {:.6g} (in the file's scale squared), YVDOT = {}",
-                            det / (scale * scale), c[Coef::YVDOT] / scale));
+                            "= {:.6g} (in the file's scale squared)",
+                            det / (scale * scale)));
     }
   }
   // [resistance], [open_water], [power_plant]: the X-coefficient fit.
@@ -409,20 +418,20 @@ ShipFile parse(const toml::table& root, Diagnostics& d) {
       auto power = res.numbers("effective_power", true);
       if (speeds && power) {
         if (speeds->size() != power->size())
-          d.error(res.line(), res.key("effective_power"),
+          d.error(res.key_line("effective_power"), res.key("effective_power"),
                   fmt::format("expected as many values as resistance.speed ({}), found {}", speeds->size(), power->size()));
         if (speeds->size() < 4)
-          d.error(res.line(), res.key("speed"),
+          d.error(res.key_line("speed"), res.key("speed"),
                   fmt::format("the cubic fit with a constant term needs at least 4 speeds, found {}", speeds->size()));
         check_increasing(d, res, "speed", *speeds);
         for (std::size_t i = 0; i < speeds->size(); ++i)
           if (!((*speeds)[i] > 0)) {
-            d.error(res.line(), fmt::format("{}[{}]", res.key("speed"), i), fmt::format("must be positive, found {}", (*speeds)[i]));
+            d.error(res.key_line("speed"), fmt::format("{}[{}]", res.key("speed"), i), fmt::format("must be positive, found {}", (*speeds)[i]));
             break;
           }
         for (std::size_t i = 0; i < power->size(); ++i)
           if (!((*power)[i] > 0)) {
-            d.error(res.line(), fmt::format("{}[{}]", res.key("effective_power"), i), fmt::format("must be positive, found {}", (*power)[i]));
+            d.error(res.key_line("effective_power"), fmt::format("{}[{}]", res.key("effective_power"), i), fmt::format("must be positive, found {}", (*power)[i]));
             break;
           }
         const double sf = su ? *units::to_si(Dimension::Speed, *su) : 1.0;
@@ -433,15 +442,15 @@ ShipFile parse(const toml::table& root, Diagnostics& d) {
         prop.effective_power = *power;
         if (ship.approach_speed > 0 && !speeds->empty() &&
             (ship.approach_speed < speeds->front() * (1 - 1e-9) || ship.approach_speed > speeds->back() * (1 + 1e-9)))
-          d.error(res.line(), res.key("speed"),
-                  fmt::format("the EHP table ({:.3g} to {:.3g} m/s) must include the approach speed {:.3g} m/s",
-                              speeds->front(), speeds->back(), ship.approach_speed));
+          d.error(res.key_line("speed"), res.key("speed"),
+                  fmt::format("the EHP table ({:.4g} to {:.4g} {}) must include the approach speed {:.4g} {}",
+                              speeds->front() / sf, speeds->back() / sf, su.value_or(""), ship.approach_speed / sf, su.value_or("")));
       }
       res.finish();
       if (!ow.present()) d.error(0, "open_water", "missing section [open_water]; the X fit from [resistance] needs the propeller's KT and KQ");
       auto J = ow.numbers("J", true), KT = ow.numbers("KT", true), KQ = ow.numbers("KQ", true);
       if (auto m = ow.number("max_extrapolation", false, "a distance in J (>= 0)")) {
-        if (*m < 0) d.error(ow.line(), ow.key("max_extrapolation"), fmt::format("must be >= 0, found {}", *m));
+        if (*m < 0) d.error(ow.key_line("max_extrapolation"), ow.key("max_extrapolation"), fmt::format("must be >= 0, found {}", *m));
         else prop.max_extrapolation = *m;
       }
       const auto method = ow.choice("interpolation", false, {"quartic-in-J2", "linear", "lagrange3", "lagrange4", "natural-spline"});
@@ -452,14 +461,14 @@ ShipFile parse(const toml::table& root, Diagnostics& d) {
       }
       if (J && KT && KQ) {
         if (KT->size() != J->size() || KQ->size() != J->size())
-          d.error(ow.line(), ow.key("KT"), fmt::format("J, KT and KQ must have the same length, found {}, {}, {}", J->size(), KT->size(), KQ->size()));
+          d.error(ow.key_line("KT"), ow.key("KT"), fmt::format("J, KT and KQ must have the same length, found {}, {}, {}", J->size(), KT->size(), KQ->size()));
         const std::size_t need = out.interpolation.value_or(Interpolation::QuarticInJ2) == Interpolation::QuarticInJ2 ? 5
                                : out.interpolation == Interpolation::Lagrange4 ? 4 : out.interpolation == Interpolation::Lagrange3 ? 3 : 2;
         if (J->size() < need)
-          d.error(ow.line(), ow.key("J"), fmt::format("the {} interpolation needs at least {} points, found {}",
+          d.error(ow.key_line("J"), ow.key("J"), fmt::format("the {} interpolation needs at least {} points, found {}",
                                                       interpolation_name(out.interpolation.value_or(Interpolation::QuarticInJ2)), need, J->size()));
         check_increasing(d, ow, "J", *J);
-        if (!J->empty() && !(J->front() > 0)) d.error(ow.line(), ow.key("J"), fmt::format("advance ratios must be positive, found {}", J->front()));
+        if (!J->empty() && !(J->front() > 0)) d.error(ow.key_line("J"), ow.key("J"), fmt::format("advance ratios must be positive, found {}", J->front()));
         prop.open_water = {*J, *KT, *KQ};
       }
       ow.finish();
@@ -469,12 +478,12 @@ ShipFile parse(const toml::table& root, Diagnostics& d) {
       else if (law == "turbine") prop.plant.torque_exponent = -1;
       else if (law == "diesel") prop.plant.torque_exponent = 0;
       else if (law == "torque_exponent") {
-        if (!exponent) d.error(plant.line(), plant.key("torque_exponent"), "missing; law = \"torque_exponent\" needs the exponent TYPE (a number)");
+        if (!exponent) d.error(plant.key_line("torque_exponent"), plant.key("torque_exponent"), "missing; law = \"torque_exponent\" needs the exponent TYPE (a number)");
         else if (*exponent < -5) prop.plant.constant_rpm = true;  // the report's convention
         else prop.plant.torque_exponent = *exponent;
       }
       if (exponent && law && *law != "torque_exponent")
-        d.error(plant.line(), plant.key("torque_exponent"), fmt::format("only allowed with law = \"torque_exponent\", found law = \"{}\"", *law));
+        d.error(plant.key_line("torque_exponent"), plant.key("torque_exponent"), fmt::format("only allowed with law = \"torque_exponent\", found law = \"{}\"", *law));
       plant.finish();
       // Absent keys only: a key that is present but wrong has had its message already.
       auto needed = [&](bool have, const std::string& key, const char* what) {
@@ -505,27 +514,27 @@ ShipFile parse(const toml::table& root, Diagnostics& d) {
     out.maneuvers_given = s.present();
     PredictionSpec spec = out.maneuvers_given ? PredictionSpec{} : standard_1965_spec();
     const double max_deg = units::deg(ship.steering.max_angle);
-    auto check_angle = [&](const std::string& key, double deg) {
+    auto check_angle = [&](const Section& in, std::string_view k, double deg) {
       if (std::abs(deg) > max_deg + 1e-9)
-        d.error(s.line(), key, fmt::format("rudder angle {} deg exceeds steering.max_angle ({} deg)", deg, max_deg));
+        d.error(in.key_line(k), in.key(k), fmt::format("rudder angle {} deg exceeds steering.max_angle ({} deg)", deg, max_deg));
     };
     if (auto v = s.numbers("turning_parameter_rudder_deg", false)) {
       for (std::size_t i = 0; i < v->size(); ++i) {
-        if (!((*v)[i] > 0)) d.error(s.line(), fmt::format("{}[{}]", s.key("turning_parameter_rudder_deg"), i),
+        if (!((*v)[i] > 0)) d.error(s.key_line("turning_parameter_rudder_deg"), fmt::format("{}[{}]", s.key("turning_parameter_rudder_deg"), i),
                                     fmt::format("expected a positive magnitude (each is run to port and starboard), found {}", (*v)[i]));
-        check_angle(s.key("turning_parameter_rudder_deg"), (*v)[i]);
+        check_angle(s, "turning_parameter_rudder_deg", (*v)[i]);
         spec.turning_parameter_rudders.push_back(units::rad((*v)[i]));
       }
     }
     if (auto v = s.numbers("turning_circle_rudder_deg", false)) {
       for (double a : *v) {
-        if (a == 0) d.error(s.line(), s.key("turning_circle_rudder_deg"), "a turning circle needs a non-zero rudder angle");
-        check_angle(s.key("turning_circle_rudder_deg"), a);
+        if (a == 0) d.error(s.key_line("turning_circle_rudder_deg"), s.key("turning_circle_rudder_deg"), "a turning circle needs a non-zero rudder angle");
+        check_angle(s, "turning_circle_rudder_deg", a);
         spec.turning_circle_rudders.push_back(units::rad(a));
       }
     }
     if (auto h = s.number("turning_heading_change_deg", false)) {
-      if (!(*h >= 180)) d.error(s.line(), s.key("turning_heading_change_deg"), fmt::format("must be at least 180 deg (the tactical diameter), found {}", *h));
+      if (!(*h >= 180)) d.error(s.key_line("turning_heading_change_deg"), s.key("turning_heading_change_deg"), fmt::format("must be at least 180 deg (the tactical diameter), found {}", *h));
       else spec.turning_heading_change = units::rad(*h);
     }
     s.allow("zigzag");
@@ -541,10 +550,10 @@ ShipFile parse(const toml::table& root, Diagnostics& d) {
           const auto rud = z.number("rudder_deg", true), hdg = z.number("heading_deg", true);
           const auto first = z.choice("first", false, {"starboard", "port"});
           const auto dur = z.number("duration_s", false);
-          if (rud && !(*rud > 0)) d.error(z.line(), z.key("rudder_deg"), fmt::format("must be positive, found {}", *rud));
-          if (rud) check_angle(z.key("rudder_deg"), *rud);
-          if (hdg && !(*hdg > 0)) d.error(z.line(), z.key("heading_deg"), fmt::format("must be positive, found {}", *hdg));
-          if (dur && !(*dur > 0)) d.error(z.line(), z.key("duration_s"), fmt::format("must be positive, found {}", *dur));
+          if (rud && !(*rud > 0)) d.error(z.key_line("rudder_deg"), z.key("rudder_deg"), fmt::format("must be positive, found {}", *rud));
+          if (rud) check_angle(z, "rudder_deg", *rud);
+          if (hdg && !(*hdg > 0)) d.error(z.key_line("heading_deg"), z.key("heading_deg"), fmt::format("must be positive, found {}", *hdg));
+          if (dur && !(*dur > 0)) d.error(z.key_line("duration_s"), z.key("duration_s"), fmt::format("must be positive, found {}", *dur));
           spec_z.rudder = units::rad(rud.value_or(0));
           spec_z.heading = units::rad(hdg.value_or(0));
           spec_z.first_side = first.value_or("starboard") == "port" ? 1 : -1;
@@ -559,29 +568,46 @@ ShipFile parse(const toml::table& root, Diagnostics& d) {
       if (!sn->is_table()) d.error(line_of(*sn), "maneuvers.spiral", "expected a table [maneuvers.spiral]");
       SpiralSpec spiral;
       const auto dsm = sp.numbers("dsm_deg", true), dsmd = sp.numbers("dsmd_deg", true);
-      if (dsm && dsm->size() != 4) d.error(sp.line(), sp.key("dsm_deg"), fmt::format("expected 4 angles DSM1..DSM4, found {}", dsm->size()));
-      if (dsmd && dsmd->size() != 3) d.error(sp.line(), sp.key("dsmd_deg"), fmt::format("expected 3 steps DSMD1..DSMD3, found {}", dsmd->size()));
+      if (dsm && dsm->size() != 4) d.error(sp.key_line("dsm_deg"), sp.key("dsm_deg"), fmt::format("expected 4 angles DSM1..DSM4, found {}", dsm->size()));
+      if (dsmd && dsmd->size() != 3) d.error(sp.key_line("dsmd_deg"), sp.key("dsmd_deg"), fmt::format("expected 3 steps DSMD1..DSMD3, found {}", dsmd->size()));
       if (dsm && dsm->size() == 4) {
         for (std::size_t i = 0; i < 4; ++i) {
-          check_angle(sp.key("dsm_deg"), (*dsm)[i]);
+          check_angle(sp, "dsm_deg", (*dsm)[i]);
           spiral.dsm[i] = units::rad((*dsm)[i]);
-          if (i > 0 && !((*dsm)[i] < (*dsm)[i - 1]))
-            d.error(sp.line(), sp.key("dsm_deg"), "DSM1..DSM4 must decrease");
         }
       }
       if (dsmd && dsmd->size() == 3)
         for (std::size_t i = 0; i < 3; ++i) {
-          if (!((*dsmd)[i] > 0)) d.error(sp.line(), sp.key("dsmd_deg"), fmt::format("steps must be positive, found {}", (*dsmd)[i]));
+          if (!((*dsmd)[i] > 0)) d.error(sp.key_line("dsmd_deg"), sp.key("dsmd_deg"), fmt::format("steps must be positive, found {}", (*dsmd)[i]));
           spiral.dsmd[i] = units::rad((*dsmd)[i]);
         }
+      if (dsm && dsm->size() == 4 && dsmd && dsmd->size() == 3)
+        if (const std::string why = spiral_spec_problem(spiral); !why.empty())
+          d.error(sp.key_line("dsmd_deg"), sp.key("dsmd_deg"), why);
       if (auto m = sp.number("max_step_time_s", false)) {
-        if (!(*m > 0)) d.error(sp.line(), sp.key("max_step_time_s"), fmt::format("must be positive, found {}", *m));
+        if (!(*m > 0)) d.error(sp.key_line("max_step_time_s"), sp.key("max_step_time_s"), fmt::format("must be positive, found {}", *m));
         spiral.max_step_time = *m;
       }
       sp.finish();
       spec.spiral = spiral;
     }
     s.finish();
+    if (!out.maneuvers_given) {
+      // The 1965 standard set, less what this ship's steering gear cannot do.
+      const double max = ship.steering.max_angle * (1 + 1e-12);
+      auto& tr = spec.turning_parameter_rudders;
+      const std::size_t before = tr.size();
+      tr.erase(std::remove_if(tr.begin(), tr.end(), [&](double a) { return a > max; }), tr.end());
+      auto& tc = spec.turning_circle_rudders;
+      tc.erase(std::remove_if(tc.begin(), tc.end(), [&](double a) { return std::abs(a) > max; }), tc.end());
+      auto& zz = spec.zigzags;
+      zz.erase(std::remove_if(zz.begin(), zz.end(), [&](const ZigzagSpec& z) { return z.rudder > max; }), zz.end());
+      const bool spiral_too_big = spec.spiral && spec.spiral->dsm[0] > max;
+      if (spiral_too_big) spec.spiral.reset();
+      if (tr.size() != before || spiral_too_big)
+        d.warn(0, "maneuvers", fmt::format("the 1965 standard maneuvers exceed steering.max_angle = {} deg and were "
+                                           "reduced; give a [maneuvers] section to choose them", max_deg));
+    }
     out.maneuvers = spec;
   }
   top.finish();

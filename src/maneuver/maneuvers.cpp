@@ -1,6 +1,9 @@
 #include "shipman/maneuver/maneuvers.hpp"
 
 #include <cmath>
+#include <fmt/format.h>
+
+#include "shipman/core/units.hpp"
 
 namespace shipman {
 
@@ -42,6 +45,20 @@ ZigzagRun run_zigzag(const ManeuverContext& ctx, const ZigzagSpec& spec) {
   }
   run.trajectory = sim.take_trajectory();
   return run;
+}
+
+std::string spiral_spec_problem(const SpiralSpec& spec) {
+  for (std::size_t i = 0; i < 3; ++i) {
+    const double from = spec.dsm[i], to = spec.dsm[i + 1], step = spec.dsmd[i];
+    if (!(to < from)) return fmt::format("DSM{} must be below DSM{}", i + 2, i + 1);
+    if (!(step > 0)) return fmt::format("DSMD{} must be positive", i + 1);
+    const double steps = (from - to) / step;
+    if (std::abs(steps - std::round(steps)) > 1e-9)
+      return fmt::format("DSMD{} = {:g} deg does not divide the segment from DSM{} = {:g} deg to DSM{} = "
+                         "{:g} deg into whole steps",
+                         i + 1, units::deg(step), i + 1, units::deg(from), i + 2, units::deg(to));
+  }
+  return {};
 }
 
 std::vector<double> spiral_rudder_sequence(const SpiralSpec& spec) {

@@ -34,7 +34,7 @@ std::optional<double> bisect(const std::function<double(double)>& g, double a, d
 
 XFitResult fit_x_coefficients(const PropulsionData& data, double length, double u0,
                               double diameter, Interpolation interpolation,
-                              const std::string& source_file) {
+                              const std::string& source_file, int propellers) {
   const OpenWaterModel ow(data.open_water, interpolation);
   const double rho = data.water_density, D = diameter, w = data.wake_fraction,
                t = data.thrust_deduction;
@@ -68,7 +68,8 @@ XFitResult fit_x_coefficients(const PropulsionData& data, double length, double 
           "open-water curves extrapolated to J = {:.4f} at {:.2f} kn (table J {} to {})", J,
           speed / units::kKnot, ow.kt.min_x(), ow.kt.max_x()));
   };
-  out.thrust0 = r0 / (1 - t);
+  const double screws = propellers;  // identical propellers share the thrust
+  out.thrust0 = r0 / (1 - t) / screws;
   const double ua0 = u0 * (1 - w);
   // KT(J) rho n^2 D^4 = T0 with n = ua/(J D):  KT(J) rho ua^2 D^2 / J^2 - T0 = 0.
   auto thrust_gap = [&](double J) { return ow.kt(J) * rho * ua0 * ua0 * D * D / (J * J) - out.thrust0; };
@@ -119,7 +120,7 @@ XFitResult fit_x_coefficients(const PropulsionData& data, double length, double 
     row.revolutions = ua / (J * D);
     row.thrust = ow.kt(J) * rho * row.revolutions * row.revolutions * std::pow(D, 4);
     row.torque = ow.kq(J) * rho * row.revolutions * row.revolutions * std::pow(D, 5);
-    row.x_force = row.thrust * (1 - t) - row.resistance;
+    row.x_force = screws * row.thrust * (1 - t) - row.resistance;
     row.du = (row.speed - u0) / row.speed;
     row.x_prime = row.x_force / (0.5 * rho * length * length * row.speed * row.speed);
     const auto k = static_cast<Eigen::Index>(i);

@@ -330,15 +330,15 @@ std::string text_report(const Prediction& p) {
         if (row == 0) contents.emplace_back("SPIRAL MANEUVER", n);
         pages.line(row == 0 ? "SPIRAL MANEUVER" : "SPIRAL MANEUVER (CONTINUED)");
         pages.line("");
-        pages.line(fmt::format("{:>10}{:>16}{:>16}{:>14}{:>14}{:>16}", "RUDDER", "STEADY RATE OF", "TIME TO REACH",
+        pages.line(fmt::format("{:>10}{:>16}{:>16}{:>16}{:>16}{:>17}", "RUDDER", "STEADY RATE OF", "TIME TO REACH",
                                "SPEED IN", "DRIFT ANGLE IN", "TURNING RADIUS"));
-        pages.line(fmt::format("{:>10}{:>16}{:>16}{:>14}{:>14}{:>16}", "ANGLE", "CHANGE OF HDG", "STEADY STATE",
+        pages.line(fmt::format("{:>10}{:>16}{:>16}{:>16}{:>16}{:>17}", "ANGLE", "CHANGE OF HDG", "STEADY STATE",
                                "STEADY STATE", "STEADY STATE", "IN STEADY STATE"));
-        pages.line(fmt::format("{:>10}{:>16}{:>16}{:>14}{:>14}{:>16}", "DEG", "DEG/SEC", "SEC", "KNOTS", "DEG",
+        pages.line(fmt::format("{:>10}{:>16}{:>16}{:>16}{:>16}{:>17}", "DEG", "DEG/SEC", "SEC", "KNOTS", "DEG",
                                pr.length_name));
         pages.line("");
       }
-      pages.line(fmt::format("{:10.1f}{:16.3f}{:16.0f}{:14.2f}{:14.1f}{:>16}{}", deg(s.rudder), deg(s.steady_yaw_rate),
+      pages.line(fmt::format("{:10.1f}{:16.3f}{:16.0f}{:16.2f}{:16.1f}{:>17}{}", deg(s.rudder), deg(s.steady_yaw_rate),
                              s.time_to_steady, s.speed / units::kKnot, deg(s.drift),
                              s.radius ? fmt::format("{:.1f}", *s.radius / pr.length) : "-",
                              s.steady ? "" : "  (NOT STEADY)"));

@@ -131,8 +131,9 @@ TEST(Properties, StraightRunningStaysStraight) {
 TEST(Properties, PathIsNearlyIndependentOfThePlantWhenYduAndNduAreZero) {
   // The report's finding (section 10): trajectories are independent of the plant.
   // In this model the path depends on the plant only through the rudder rate in time and
-  // the udot terms; the difference in advance and tactical diameter stays below 0.5 % of
-  // L for the 35 deg turn (measured: docs/maneuvers.md).
+  // the udot terms; measured (docs/maneuvers.md): advance, tactical diameter and radius of
+  // the 35 deg turns differ by under 1 ft (0.06 % of L) between turbine, diesel and
+  // constant rpm. Asserted: 0.2 % of L.
   ShipData turbine = mariner();
   ShipData diesel = mariner();
   ShipData constant = mariner();
@@ -144,9 +145,9 @@ TEST(Properties, PathIsNearlyIndependentOfThePlantWhenYduAndNduAreZero) {
   for (const ShipData* other : {&diesel, &constant}) {
     const Prediction p = predict(*other, turns({35}), PredictionOptions{});
     const auto q = p.turning_parameters[0].parameters;
-    EXPECT_NEAR(*q.advance_90, *base.advance_90, 0.005 * L);
-    EXPECT_NEAR(*q.tactical_diameter, *base.tactical_diameter, 0.005 * L);
-    EXPECT_NEAR(*q.steady_radius, *base.steady_radius, 0.005 * L);
+    EXPECT_NEAR(*q.advance_90, *base.advance_90, 0.002 * L);
+    EXPECT_NEAR(*q.tactical_diameter, *base.tactical_diameter, 0.002 * L);
+    EXPECT_NEAR(*q.steady_radius, *base.steady_radius, 0.002 * L);
     // ... while the speed loss is not independent at all.
     EXPECT_GT(std::abs(*q.steady_speed - *base.steady_speed), 0.05);
   }

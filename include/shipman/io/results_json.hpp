@@ -1,6 +1,7 @@
 #pragma once
 /// results.json: every number of the prediction report (schema: docs/results.md).
-/// SI units and degrees; each key carries its unit as a suffix; missing values are null.
+/// SI units and degrees, except speeds in knots, power in kW and revolutions in rpm; each
+/// key carries its unit as a suffix; missing values are null.
 
 #include <nlohmann/json.hpp>
 

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "shipman/core/state.hpp"
@@ -63,6 +64,10 @@ struct SpiralSpec {
   double yaw_rate_tolerance = 1e-4 * 3.141592653589793 / 180;  ///< [rad/s]
   double speed_tolerance = 1e-4;        ///< [m/s]
 };
+/// What is wrong with a spiral's DSM/DSMD, or "" when it is valid: DSM1..DSM4 must
+/// decrease and each DSMD must divide its segment into whole steps.
+std::string spiral_spec_problem(const SpiralSpec& spec);
+
 /// The rudder angles of the spiral in the order executed.
 std::vector<double> spiral_rudder_sequence(const SpiralSpec& spec);
 

@@ -10,7 +10,8 @@
 
 namespace shipman {
 
-/// One row of the report's page 2, SI units.
+/// One row of the report's page 2, SI units. Thrust, torque and revolutions are per
+/// propeller; the X force is that of all `propellers` together.
 struct XFitRow {
   double speed = 0;           ///< ship speed u [m/s]
   double effective_power = 0; ///< EHP [W]
@@ -38,12 +39,13 @@ struct XFitResult {
 };
 
 /// Fits X' = X0 + XU du' + XUU du'^2 + XUUU du'^3 by least squares over the EHP speeds.
-/// `length` L [m], `approach_speed` u0 [m/s], `diameter` D [m].
+/// `length` L [m], `approach_speed` u0 [m/s], `diameter` D [m]; `propellers` identical
+/// propellers (the report's method is for one; more share T0 equally).
 /// Throws InputError (naming `source_file` and the table) when the approach speed is
 /// outside the EHP table, or an operating point needs J outside the open-water table
 /// by more than `data.max_extrapolation`.
 XFitResult fit_x_coefficients(const PropulsionData& data, double length, double approach_speed,
                               double diameter, Interpolation interpolation,
-                              const std::string& source_file = "");
+                              const std::string& source_file = "", int propellers = 1);
 
 }  // namespace shipman
