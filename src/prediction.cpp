@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fmt/format.h>
 
+#include "shipman/core/errors.hpp"
 #include "shipman/core/units.hpp"
 
 namespace shipman {
@@ -58,6 +59,15 @@ Prediction predict(const ShipData& ship, const PredictionSpec& spec,
   p.initial_rudder = options.initial_rudder == InitialRudder::NeutralRounded
                          ? units::rad(std::round(units::deg(neutral) * 10) / 10)
                          : neutral;
+  p.initial_state = State{u0, 0, 0, 0, 0, 0};
+  if (ship.initial_condition == InitialCondition::StraightEquilibrium) {
+    const auto eq = model.straight_equilibrium();
+    if (!eq)
+      throw InputError({{source_file, 0, "model.initial_condition",
+                         "no straight-course equilibrium (f2 = f3 = 0 at r = 0) found; use \"neutral_rudder\""}});
+    p.initial_state.v = eq->first;
+    p.initial_rudder = eq->second;
+  }
   p.stability = linear_stability(p.coefficients, L, u0, neutral);
   if (p.stability.C <= 0)
     p.warnings.push_back(fmt::format(
@@ -72,7 +82,7 @@ Prediction predict(const ShipData& ship, const PredictionSpec& spec,
   ctx.model = &model;
   ctx.gear = ship.steering;
   ctx.integrator = options.integrator;
-  ctx.initial = State{u0, 0, 0, 0, 0, 0};
+  ctx.initial = p.initial_state;
   ctx.initial_rudder = p.initial_rudder;
   const EventLocation location = options.events;
   auto note_failure = [&](const std::string& what, const RunResult& r) {

@@ -137,15 +137,12 @@ int run_predict(const PredictArgs& a) {
     spec.zigzags.clear();
     for (const auto& z : a.zigzags) spec.zigzags.push_back(parse_zigzag(z, max_angle));
   }
-  if (a.no_spiral) spec.spiral.reset();
-  if (!a.spiral_dsm.empty() || !a.spiral_dsmd.empty() || a.spiral_max_step_time > 0) {
+  if (!a.no_spiral && (!a.spiral_dsm.empty() || !a.spiral_dsmd.empty() || a.spiral_max_step_time > 0)) {
     SpiralSpec s = spec.spiral.value_or(standard_1965_spec().spiral.value());
     if (!a.spiral_dsm.empty()) {
       if (a.spiral_dsm.size() != 4)
         throw InputError({{"", 0, "--spiral-dsm", fmt::format("expected 4 angles DSM1..DSM4, found {}", a.spiral_dsm.size())}});
       for (std::size_t i = 0; i < 4; ++i) {
-        if (std::abs(units::rad(a.spiral_dsm[i])) > max_angle + 1e-12)
-          throw InputError({{"", 0, "--spiral-dsm", "angles must stay within the maximum rudder angle"}});
         s.dsm[i] = units::rad(a.spiral_dsm[i]);
       }
     }
@@ -159,8 +156,13 @@ int run_predict(const PredictArgs& a) {
     if (a.spiral_max_step_time > 0) s.max_step_time = a.spiral_max_step_time;
     if (const std::string why = spiral_spec_problem(s); !why.empty())
       throw InputError({{"", 0, "--spiral-dsm/--spiral-dsmd", why}});
+    for (double angle : s.dsm)
+      if (std::abs(angle) > max_angle + 1e-12)
+        throw InputError({{"", 0, "--spiral-dsm", fmt::format("the spiral's {:g} deg exceeds the steering gear's maximum {:g} deg; give --spiral-dsm",
+                                                             std::round(units::deg(angle) * 1e9) / 1e9, std::round(units::deg(max_angle) * 1e9) / 1e9)}});
     spec.spiral = s;
   }
+  if (a.no_spiral) spec.spiral.reset();
 
   Prediction p = [&] {
     try {

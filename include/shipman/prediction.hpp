@@ -68,7 +68,8 @@ struct Prediction {
   std::optional<XFitResult> xfit;  ///< present when the X coefficients were fitted
   Coefficients coefficients;       ///< as used (fitted X0..XUUU in place)
   Stability stability;
-  double initial_rudder = 0;       ///< neutral rudder angle the runs start from [rad]
+  double initial_rudder = 0;       ///< rudder angle the runs start from [rad]
+  State initial_state;             ///< the straight course the runs start from
   std::vector<TurningResult> turning_parameters;  ///< +a, -a, +b, -b, ...
   std::vector<TurningResult> turning_circles;
   std::vector<ZigzagResult> zigzags;

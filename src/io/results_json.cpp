@@ -77,43 +77,47 @@ ordered_json results_json(const Prediction& p) {
     o["speed_scaling"] = p.ship.scaling == SpeedScaling::ForwardSpeed ? "forward_speed" : "total_speed";
     o["open_water_interpolation"] = std::string(interpolation_name(p.options.interpolation));
     o["events"] = p.options.events == EventLocation::FirstSample ? "first_step_reached" : "interpolated";
+    o["initial_condition"] = p.ship.initial_condition == InitialCondition::NeutralRudder ? "neutral_rudder"
+                                                                                      : "straight_equilibrium";
     o["initial_rudder_deg"] = number(deg(p.initial_rudder));
+    o["initial_drift_deg"] = number(deg(p.initial_state.drift()));
+    o["steering_model"] = p.ship.steering.model == SteeringModel::Servo ? "servo" : "constant_rate";
     j["options"] = o;
   }
   {
     ordered_json s;
-    s["length_between_perpendiculars_m"] = p.ship.particulars.length_between_perpendiculars;
-    s["approach_speed_m_s"] = p.ship.approach_speed;
-    s["approach_speed_kn"] = p.ship.approach_speed / units::kKnot;
-    s["rudder_rate_deg_s"] = deg(p.ship.steering.rate);
-    s["rudder_time_lag_s"] = p.ship.steering.time_lag;
-    s["max_rudder_deg"] = deg(p.ship.steering.max_angle);
+    s["length_between_perpendiculars_m"] = number(p.ship.particulars.length_between_perpendiculars);
+    s["approach_speed_m_s"] = number(p.ship.approach_speed);
+    s["approach_speed_kn"] = number(p.ship.approach_speed / units::kKnot);
+    s["rudder_rate_deg_s"] = given_degrees(p.ship.steering.rate);
+    s["rudder_time_lag_s"] = number(p.ship.steering.time_lag);
+    s["max_rudder_deg"] = given_degrees(p.ship.steering.max_angle);
     j["ship"] = s;
   }
   if (p.xfit) {
     const XFitResult& x = *p.xfit;
     ordered_json f;
-    f["XU"] = x.XU;
-    f["XUU"] = x.XUU;
-    f["XUUU"] = x.XUUU;
-    f["X0"] = x.X0;
+    f["XU"] = number(x.XU);
+    f["XUU"] = number(x.XUU);
+    f["XUUU"] = number(x.XUUU);
+    f["X0"] = number(x.X0);
     f["n0_rpm"] = x.n0 * 60;
     f["J0"] = x.J0;
     f["interpolation"] = std::string(interpolation_name(x.interpolation));
     ordered_json rows = ordered_json::array();
     for (const XFitRow& r : x.rows) {
       ordered_json row;
-      row["speed_kn"] = r.speed / units::kKnot;
-      row["ehp_kW"] = r.effective_power / 1000.0;
-      row["resistance_N"] = r.resistance;
-      row["thrust_N"] = r.thrust;
-      row["torque_Nm"] = r.torque;
-      row["rpm"] = r.revolutions * 60;
-      row["J"] = r.advance_ratio;
-      row["x_force_N"] = r.x_force;
-      row["du"] = r.du;
-      row["x_prime"] = r.x_prime;
-      row["x_prime_faired"] = r.x_prime_faired;
+      row["speed_kn"] = number(r.speed / units::kKnot);
+      row["ehp_kW"] = number(r.effective_power / 1000.0);
+      row["resistance_N"] = number(r.resistance);
+      row["thrust_N"] = number(r.thrust);
+      row["torque_Nm"] = number(r.torque);
+      row["rpm"] = number(r.revolutions * 60);
+      row["J"] = number(r.advance_ratio);
+      row["x_force_N"] = number(r.x_force);
+      row["du"] = number(r.du);
+      row["x_prime"] = number(r.x_prime);
+      row["x_prime_faired"] = number(r.x_prime_faired);
       rows.push_back(std::move(row));
     }
     f["rows"] = rows;
@@ -124,7 +128,7 @@ ordered_json results_json(const Prediction& p) {
   {
     ordered_json c;
     for (std::size_t i = 0; i < kCoefficientCount; ++i)
-      c[std::string(coefficient_name(static_cast<Coef>(i)))] = p.coefficients.value[i];
+      c[std::string(coefficient_name(static_cast<Coef>(i)))] = number(p.coefficients.value[i]);
     j["coefficients"] = c;
   }
   {

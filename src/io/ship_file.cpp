@@ -357,6 +357,14 @@ ShipFile parse(const toml::table& root, Diagnostics& d) {
     if (max_angle && *max_angle > units::rad(90))
       d.error(s.key_line("max_angle"), s.key("max_angle"), fmt::format("must be at most 90 deg, found {:.1f} deg", units::deg(*max_angle)));
     ship.steering = {rate.value_or(1), lag.value_or(0), max_angle.value_or(1)};
+    const auto model = s.choice("model", false, {"constant_rate", "servo"});
+    if (model == "servo") ship.steering.model = SteeringModel::Servo;
+    if (auto T = s.quantity("servo_time_constant", Dimension::Time, false)) {
+      require_positive(d, s, "servo_time_constant", T);
+      if (model != "servo")
+        d.error(s.key_line("servo_time_constant"), s.key("servo_time_constant"), "only allowed with model = \"servo\"");
+      ship.steering.servo_time_constant = *T;
+    }
     s.finish();
   }
   // [model]
@@ -371,6 +379,8 @@ ShipFile parse(const toml::table& root, Diagnostics& d) {
       else scale = *sc;
     }
     if (auto iz = s.number("iz_prime", false)) ship.iz_prime = *iz;
+    const auto initial = s.choice("initial_condition", false, {"neutral_rudder", "straight_equilibrium"});
+    if (initial == "straight_equilibrium") ship.initial_condition = InitialCondition::StraightEquilibrium;
     s.finish();
   }
   if (ship.iz_prime) *ship.iz_prime *= scale;
@@ -513,7 +523,7 @@ ShipFile parse(const toml::table& root, Diagnostics& d) {
     Section s = section(d, top, root, "maneuvers", false);
     out.maneuvers_given = s.present();
     PredictionSpec spec = out.maneuvers_given ? PredictionSpec{} : standard_1965_spec();
-    const double max_deg = units::deg(ship.steering.max_angle);
+    const double max_deg = std::round(units::deg(ship.steering.max_angle) * 1e9) / 1e9;
     auto check_angle = [&](const Section& in, std::string_view k, double deg) {
       if (std::abs(deg) > max_deg + 1e-9)
         d.error(in.key_line(k), in.key(k), fmt::format("rudder angle {} deg exceeds steering.max_angle ({} deg)", deg, max_deg));
@@ -581,7 +591,11 @@ ShipFile parse(const toml::table& root, Diagnostics& d) {
           if (!((*dsmd)[i] > 0)) d.error(sp.key_line("dsmd_deg"), sp.key("dsmd_deg"), fmt::format("steps must be positive, found {}", (*dsmd)[i]));
           spiral.dsmd[i] = units::rad((*dsmd)[i]);
         }
-      if (dsm && dsm->size() == 4 && dsmd && dsmd->size() == 3)
+      const bool decreasing = dsm && dsm->size() == 4 && std::is_sorted(dsm->rbegin(), dsm->rend()) &&
+                              std::adjacent_find(dsm->begin(), dsm->end()) == dsm->end();
+      if (dsm && dsm->size() == 4 && !decreasing)
+        d.error(sp.key_line("dsm_deg"), sp.key("dsm_deg"), "DSM1..DSM4 must decrease strictly");
+      if (decreasing && dsmd && dsmd->size() == 3)
         if (const std::string why = spiral_spec_problem(spiral); !why.empty())
           d.error(sp.key_line("dsmd_deg"), sp.key("dsmd_deg"), why);
       if (auto m = sp.number("max_step_time_s", false)) {

@@ -3,6 +3,8 @@
 /// The model is const; simulators only change state.
 
 #include <array>
+#include <optional>
+#include <utility>
 
 #include "shipman/core/state.hpp"
 #include "shipman/model/coefficients.hpp"
@@ -35,6 +37,11 @@ class AbkowitzModel {
   /// Rudder angle [rad] that holds the yaw moment on a straight course at u0 with
   /// v = r = 0: the root of f3(0, 0, 0, delta) = 0 nearest zero (MODEL.md section 8).
   double neutral_rudder() const;
+
+  /// Straight-course equilibrium at u = u0, r = 0: the lateral velocity v [m/s] and rudder
+  /// angle [rad] with f2 = f3 = 0 (the asymmetric terms make v non-zero); Newton from
+  /// (0, neutral). Nothing when it does not converge.
+  std::optional<std::pair<double, double>> straight_equilibrium() const;
 
   const Coefficients& coefficients() const { return c_; }
   double length() const { return length_; }

@@ -52,17 +52,31 @@ struct PropulsionData {
   double max_extrapolation = 0;
 };
 
+/// How the steering gear follows an order.
+enum class SteeringModel {
+  ConstantRate,  ///< 1965: constant rate after the time lag, then held (MODEL.md section 8)
+  Servo,         ///< first-order servo, rate-limited: delta' = clamp((delta_c - delta)/T, +-rate)
+};
+
 /// Steering gear (MODEL.md section 8).
 struct SteeringGear {
   double rate = 0;       ///< rudder rate [rad/s], > 0
   double time_lag = 0;   ///< delay between order and motion [s], >= 0
   double max_angle = 0;  ///< largest rudder angle either side [rad], > 0
+  SteeringModel model = SteeringModel::ConstantRate;
+  double servo_time_constant = 1.0;  ///< T of the servo [s], > 0
 };
 
 /// Which speed the model is made non-dimensional by (MODEL.md section 2).
 enum class SpeedScaling {
   ForwardSpeed,  ///< u, as in 1965: v' = v/u, du' = (u-u0)/u
   TotalSpeed,    ///< U = sqrt(u^2+v^2), as in later PMM sets: v' = v/U, du' = (u-u0)/U
+};
+
+/// The straight course every maneuver starts from (MODEL.md section 8; issue 5).
+enum class InitialCondition {
+  NeutralRudder,        ///< u = u0, v = r = 0, rudder holding the yaw moment (1965)
+  StraightEquilibrium,  ///< u = u0, r = 0, v and rudder from f2 = f3 = 0
 };
 
 /// Units in which the report prints (those of the ship file).
@@ -80,6 +94,7 @@ struct ShipData {
   SteeringGear steering;
   Coefficients coefficients;                ///< non-dimensional
   SpeedScaling scaling = SpeedScaling::ForwardSpeed;
+  InitialCondition initial_condition = InitialCondition::NeutralRudder;
   DisplayUnits display;
   std::optional<double> iz_prime;           ///< Iz' (non-dim), informational
 };
