@@ -22,6 +22,7 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
+pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++ plplot)
 
 add_library(shipman_warnings INTERFACE)
 target_compile_options(shipman_warnings INTERFACE -Wall -Wextra -Wpedantic)
@@ -50,6 +51,8 @@ add_library(shipman
   src/io/history_csv.cpp
   src/report/text_report.cpp
   src/prediction.cpp
+  src/imo_runs.cpp
+  src/analysis/imo.cpp
 )
 add_library(shipman::shipman ALIAS shipman)
 target_include_directories(shipman PUBLIC
@@ -58,6 +61,7 @@ target_include_directories(shipman PUBLIC
 target_link_libraries(shipman
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE PkgConfig::TOMLPP fmt::fmt Boost::boost shipman_warnings)
+target_link_libraries(shipman PRIVATE PkgConfig::PLPLOT)
 
 add_executable(shipman_cli apps/shipman/main.cpp)
 set_target_properties(shipman_cli PROPERTIES OUTPUT_NAME shipman)

@@ -14,6 +14,12 @@ PredictionSpec standard_1965_spec() {
   for (int a = 5; a <= 40; a += 5) spec.turning_parameter_rudders.push_back(units::rad(a));
   spec.turning_circle_rudders = {units::rad(35.0)};
   spec.zigzags.push_back({units::rad(20.0), units::rad(20.0), -1, 550.0});
+  spec.zigzags.push_back({units::rad(10.0), units::rad(10.0), -1, 550.0});
+  spec.imo = true;
+  spec.pull_out_rudders = {units::rad(20.0), units::rad(-20.0)};
+  ReverseSpiralSpec reverse;
+  for (int k = -12; k <= 12; ++k) reverse.yaw_rates.push_back(units::rad(0.05 * k));
+  spec.reverse_spiral = reverse;
   SpiralSpec spiral;
   spiral.dsm = {units::rad(25.0), units::rad(10.0), units::rad(-10.0), units::rad(-25.0)};
   spiral.dsmd = {units::rad(5.0), units::rad(1.0), units::rad(5.0)};
@@ -134,6 +140,23 @@ Prediction predict(const ShipData& ship, const PredictionSpec& spec,
     note_failure("spiral", s.run.result);
     p.spiral = std::move(s);
   }
+  for (const double rudder : spec.pull_out_rudders) {
+    PullOutResult r;
+    r.run = run_pull_out(ctx, rudder, spec.pull_out_turn_time, spec.pull_out_decay_time,
+                         spec.spiral.value_or(SpiralSpec{}));
+    r.measures = pull_out_measures(r.run.trajectory, rudder, r.run.t_release);
+    note_failure(fmt::format("pull-out from {:.1f} deg", units::deg(rudder)), r.run.result);
+    p.pull_outs.push_back(std::move(r));
+  }
+  if (spec.reverse_spiral) {
+    p.reverse_spiral = run_reverse_spiral(ctx, *spec.reverse_spiral);
+    note_failure("reverse spiral", p.reverse_spiral->result);
+  }
+  if (spec.imo) {
+    p.imo = run_imo(ctx, ship, location);
+    for (const auto& t : p.imo->turns) note_failure("IMO turning circle", t.run.result);
+    for (const auto& z : p.imo->zigzags) note_failure("IMO zig-zag", z.run.result);
+  }
   if (p.xfit) {
     // The fitted X polynomial is read outside the EHP speeds it was fitted over?
     double lowest = u0;
@@ -149,6 +172,8 @@ Prediction predict(const ShipData& ship, const PredictionSpec& spec,
       scan(t.run.trajectory, fmt::format("the {:.1f} deg turn", units::deg(t.run.command)));
     for (const auto& z : p.zigzags) scan(z.run.trajectory, "a zig-zag");
     if (p.spiral) scan(p.spiral->run.trajectory, "the spiral");
+    if (p.imo)
+      for (const auto& z : p.imo->zigzags) scan(z.run.trajectory, "an IMO zig-zag");
     const double table_low = ship.propulsion->speeds.front();
     if (lowest < table_low)
       p.warnings.push_back(fmt::format(

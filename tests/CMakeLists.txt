@@ -6,10 +6,12 @@ add_executable(shipman_tests
   unit/test_rudder.cpp
   unit/test_integrators.cpp
   unit/test_analysis.cpp
+  unit/test_imo.cpp
   golden/test_xfit.cpp
   golden/test_stability.cpp
   golden/test_turning.cpp
   property/test_properties.cpp
+  property/test_modern_maneuvers.cpp
 )
 target_link_libraries(shipman_tests PRIVATE shipman::shipman GTest::gtest_main shipman_warnings)
 target_compile_definitions(shipman_tests PRIVATE
@@ -36,6 +38,16 @@ shipman_cli_test(predict_classic_page4 0 "35.0      1818     -1214      1833    
                  ${SHIPMAN_EXE} predict ${MARINER} --classic)
 shipman_cli_test(predict_json_stdout 0 "\"turning_parameters\"" ${SHIPMAN_EXE} predict ${MARINER} --json)
 shipman_cli_test(missing_file 2 "does not exist|File does not exist" ${SHIPMAN_EXE} predict /nonexistent.toml)
+shipman_cli_test(imo_help 0 "MSC.137" ${SHIPMAN_EXE} imo --help)
+shipman_cli_test(imo_mariner 0 "TURNING ABILITY, PORT: TACTICAL DIAMETER +5.2.2 +5.32 L +5.00 L +-0.32 L +FAIL"
+                 ${SHIPMAN_EXE} imo ${MARINER})
+shipman_cli_test(imo_stopping_not_assessed 0 "STOPPING ABILITY: TRACK REACH .*NOT ASSESSED" ${SHIPMAN_EXE} imo ${MARINER})
+shipman_cli_test(imo_json 0 "\"verdict\": \"not assessed\"" ${SHIPMAN_EXE} imo ${MARINER} --json)
+shipman_cli_test(imo_hy5 0 "L/V = 20.9 SEC" ${SHIPMAN_EXE} imo ${PROJECT_SOURCE_DIR}/data/ships/mariner-hy5.toml)
+shipman_cli_test(predict_report_imo_page 0 "IMO MANOEUVRABILITY CRITERIA .* PAGE" ${SHIPMAN_EXE} predict ${MARINER})
+shipman_cli_test(predict_pull_out_verdict 0 "DIRECTIONALLY STABLE" ${SHIPMAN_EXE} predict ${MARINER} --no-imo --no-spiral)
+shipman_cli_test(bad_pull_out_option 1 "--pull-out: rudder angle 0 deg must be non-zero" ${SHIPMAN_EXE} predict ${MARINER} --pull-out 0)
+shipman_cli_test(bad_reverse_spiral_option 1 "--reverse-spiral: expected FROM,TO,STEP" ${SHIPMAN_EXE} predict ${MARINER} --reverse-spiral -0.5,0.5,0)
 shipman_cli_test(bad_zigzag_option 1 "--zigzag: expected RUDDER/HEADING" ${SHIPMAN_EXE} predict ${MARINER} --zigzag 20x20)
 
 # Bad input: one clear message naming file, line and key; nothing is written.

@@ -41,6 +41,11 @@ struct PredictArgs {
   std::vector<double> spiral_dsm, spiral_dsmd;
   double spiral_max_step_time = 0;
   bool no_spiral = false;
+  bool no_imo = false;
+  std::vector<double> pull_outs;
+  std::vector<double> reverse_spiral;  ///< FROM,TO,STEP [deg/s]
+  bool no_reverse_spiral = false;
+  bool imo_only = false;               ///< `shipman imo`: the IMO maneuvers and table only
   bool json = false;
   bool quiet = false;
 };
@@ -163,6 +168,32 @@ int run_predict(const PredictArgs& a) {
     spec.spiral = s;
   }
   if (a.no_spiral) spec.spiral.reset();
+  if (a.no_imo) spec.imo = false;
+  if (!a.pull_outs.empty()) {
+    spec.pull_out_rudders.clear();
+    for (double d : a.pull_outs) {
+      check_angle("--pull-out", d);
+      spec.pull_out_rudders.push_back(units::rad(d));
+    }
+  }
+  if (!a.reverse_spiral.empty()) {
+    const auto& r = a.reverse_spiral;
+    if (r.size() != 3 || !(r[2] > 0) || std::abs(r[1] - r[0]) / r[2] > 1000)
+      throw InputError({{"", 0, "--reverse-spiral",
+                         fmt::format("expected FROM,TO,STEP in deg/s with STEP > 0 and at most 1000 steps, e.g. "
+                                     "-0.6,0.6,0.05; found {} value(s)", r.size())}});
+    ReverseSpiralSpec reverse = spec.reverse_spiral.value_or(ReverseSpiralSpec{});
+    reverse.yaw_rates.clear();
+    const double n = std::floor(std::abs(r[1] - r[0]) / r[2] + 1e-9);
+    for (int k = 0; k <= static_cast<int>(n); ++k)
+      reverse.yaw_rates.push_back(units::rad(r[0] + (r[1] > r[0] ? 1 : -1) * k * r[2]));
+    spec.reverse_spiral = reverse;
+  }
+  if (a.no_reverse_spiral) spec.reverse_spiral.reset();
+  if (a.imo_only) {
+    spec = PredictionSpec{};
+    spec.imo = true;
+  }
 
   Prediction p = [&] {
     try {
@@ -173,6 +204,16 @@ int run_predict(const PredictArgs& a) {
   }();
   for (const auto& w : p.warnings) std::cerr << "shipman: warning: " << w << "\n";
   p.warnings.insert(p.warnings.begin(), file.warnings.begin(), file.warnings.end());
+  if (a.imo_only) {
+    bool failed = false;
+    for (const auto& t : p.imo->turns) failed |= !t.run.result.ok();
+    for (const auto& t : p.imo->initial) failed |= !t.run.result.ok();
+    for (const auto& z : p.imo->zigzags) failed |= !z.run.result.ok();
+    std::cout << (a.json ? imo_json(*p.imo).dump(2) + "\n"
+                         : fmt::format("{}\n{}\n\n{}", p.ship.title, std::string(p.ship.title.size(), '='),
+                                       imo_table(*p.imo, p.ship.display.imperial)));
+    return failed ? kManeuverFailed : kOk;
+  }
   const std::string report = text_report(p);
   const auto json = results_json(p);
 
@@ -203,6 +244,8 @@ int run_predict(const PredictArgs& a) {
                       z.run.spec.first_side < 0 ? "starboard" : "port"),
           history_csv(z.run.trajectory));
     if (p.spiral) add("spiral.csv", history_csv(p.spiral->run.trajectory));
+    for (const auto& r : p.pull_outs) add(fmt::format("pull_out_{}.csv", angle_tag(r.run.rudder)), history_csv(r.run.trajectory));
+    if (p.reverse_spiral) add("reverse_spiral.csv", history_csv(p.reverse_spiral->trajectory));
     for (const auto& [path, content] : files) write_file_atomically(path, content);
     if (!a.quiet) {
       std::cerr << fmt::format("shipman: wrote {} files to {}/:", files.size(), dir.string());
@@ -215,6 +258,13 @@ int run_predict(const PredictArgs& a) {
   for (const auto& t : p.turning_circles) failed |= !t.run.result.ok();
   for (const auto& z : p.zigzags) failed |= !z.run.result.ok();
   if (p.spiral) failed |= !p.spiral->run.result.ok();
+  for (const auto& r : p.pull_outs) failed |= !r.run.result.ok();
+  if (p.reverse_spiral) failed |= !p.reverse_spiral->result.ok();
+  if (p.imo) {
+    for (const auto& t : p.imo->turns) failed |= !t.run.result.ok();
+    for (const auto& t : p.imo->initial) failed |= !t.run.result.ok();
+    for (const auto& z : p.imo->zigzags) failed |= !z.run.result.ok();
+  }
   if (failed) {
     std::cerr << "shipman: some maneuvers failed (see the warnings above); their results are marked failed\n";
     return kManeuverFailed;
@@ -284,8 +334,32 @@ int main(int argc, char** argv) {
   predict_cmd->add_option("--spiral-max-step-time", a.spiral_max_step_time,
                           "Limit the time of each spiral step [s] (the report's sloped loop)")->check(CLI::PositiveNumber);
   predict_cmd->add_flag("--no-spiral", a.no_spiral, "Do not run the spiral");
+  predict_cmd->add_flag("--no-imo", a.no_imo, "Do not run the IMO maneuvers and assessment (docs/imo.md)");
+  predict_cmd->add_option("--pull-out", a.pull_outs,
+                          "Pull-out tests from these rudder angles [deg, port +], e.g. 20,-20")->delimiter(',');
+  predict_cmd->add_option("--reverse-spiral", a.reverse_spiral,
+                          "Reverse spiral over commanded yaw rates FROM,TO,STEP [deg/s, starboard +], e.g. -0.6,0.6,0.05")
+      ->delimiter(',')->expected(3);
+  predict_cmd->add_flag("--no-reverse-spiral", a.no_reverse_spiral, "Do not run the reverse spiral");
   predict_cmd->add_flag("--json", a.json, "Without -o: print results.json instead of the report");
   predict_cmd->add_flag("-q,--quiet", a.quiet, "Do not list the files written");
+
+  PredictArgs imo_args;
+  imo_args.imo_only = true;
+  auto* imo_cmd = app.add_subcommand("imo", "Assess the IMO manoeuvrability criteria (MSC.137(76)) and print the table");
+  imo_cmd->footer(
+      "Runs, at the approach speed: the 35 deg (or maximum) turn to port and starboard, the 10 deg\n"
+      "initial-turning test to either side, and the 10/10 and 20/20 zig-zags started to either side;\n"
+      "prints each criterion's value, limit, margin and verdict (definitions: docs/imo.md).\n"
+      "Stopping ability is reported as not assessed (no astern-thrust model).\n"
+      "Exit codes: 0 assessed (whatever the verdict), 1 bad input, 2 bad usage, 4 a maneuver failed.");
+  imo_cmd->add_option("ship", imo_args.ship_file, "Ship file (TOML, docs/ship-file.md)")->required()->check(CLI::ExistingFile);
+  imo_cmd->add_flag("--classic", imo_args.classic, "Use the 1965 integrator (semi-implicit Euler, dt = 1 s)");
+  imo_cmd->add_option("--rtol", imo_args.rel_tol, "Adaptive integrator error tolerance")
+      ->check(CLI::Range(1e-14, 1e-2))->default_val(1e-9);
+  imo_cmd->add_option("--max-step", imo_args.max_step, "Adaptive integrator largest step [s]")
+      ->check(CLI::PositiveNumber)->default_val(5.0);
+  imo_cmd->add_flag("--json", imo_args.json, "Print the results.json \"imo\" section instead of the table");
 
   std::string check_file;
   auto* check_cmd = app.add_subcommand("check", "Validate a ship file and print a one-line summary");
@@ -299,6 +373,7 @@ int main(int argc, char** argv) {
   try {
     if (predict_cmd->parsed()) return run_predict(a);
     if (check_cmd->parsed()) return run_check(check_file);
+    if (imo_cmd->parsed()) return run_predict(imo_args);
   } catch (const InputError& e) {
     std::cerr << "shipman: bad input:\n" << e.what() << "\n";
     return kInputError;

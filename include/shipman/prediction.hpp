@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "shipman/analysis/imo.hpp"
 #include "shipman/analysis/stability.hpp"
 #include "shipman/analysis/trajectory_analysis.hpp"
 #include "shipman/maneuver/maneuvers.hpp"
@@ -24,10 +25,17 @@ struct PredictionSpec {
   double history_interval = 10;                   ///< report's print interval [s]
   std::vector<ZigzagSpec> zigzags;
   std::optional<SpiralSpec> spiral;
+  bool imo = false;                     ///< assess the IMO criteria (docs/imo.md)
+  std::vector<double> pull_out_rudders; ///< signed [rad]; each a pull-out test
+  double pull_out_turn_time = 3600;     ///< longest steady turn before release [s]
+  double pull_out_decay_time = 1200;    ///< run after release [s]
+  std::optional<ReverseSpiralSpec> reverse_spiral;
 };
 
-/// The standard set of the 1965 report: turning parameters 5..40 deg, the 35 deg port
-/// history, the 20/20 zig-zag (first to starboard, 550 s), and the spiral 25..-25 deg.
+/// The standard set: the 1965 report's turning parameters 5..40 deg, the 35 deg port
+/// history, the 20/20 zig-zag (first to starboard, 550 s) and the spiral 25..-25 deg;
+/// with the IMO pair 10/10 after the 20/20, the IMO assessment, a 20 deg pull-out to
+/// either side and a reverse spiral from -0.7 to 0.7 deg/s.
 PredictionSpec standard_1965_spec();
 
 /// The rudder angle every maneuver starts from (MODEL.md section 8).
@@ -61,6 +69,22 @@ struct SpiralResult {
   std::vector<SpiralPoint> points;
 };
 
+struct InitialTurningResult {
+  TurningRun run;
+  InitialTurning measures;
+};
+struct PullOutResult {
+  PullOutRun run;
+  PullOutMeasures measures;
+};
+/// The IMO assessment and the maneuvers it was measured on.
+struct ImoResult {
+  imo::Assessment assessment;
+  std::vector<TurningResult> turns;             ///< 35 deg (or maximum), port and starboard
+  std::vector<InitialTurningResult> initial;    ///< 10 deg, port and starboard
+  std::vector<ZigzagResult> zigzags;            ///< 10/10 and 20/20, first to starboard and port
+};
+
 struct Prediction {
   ShipData ship;
   PredictionSpec spec;
@@ -74,8 +98,16 @@ struct Prediction {
   std::vector<TurningResult> turning_circles;
   std::vector<ZigzagResult> zigzags;
   std::optional<SpiralResult> spiral;
+  std::vector<PullOutResult> pull_outs;
+  std::optional<ReverseSpiralRun> reverse_spiral;
+  std::optional<ImoResult> imo;
   std::vector<std::string> warnings;  ///< suspicious data, maneuvers that failed
 };
+
+/// Runs the IMO maneuvers at the approach speed and assesses MSC.137(76): turning ability
+/// at 35 deg (or the maximum) both sides, initial turning at 10 deg both sides, the 10/10
+/// and 20/20 zig-zags started to either side; stopping is not assessed (no astern model).
+ImoResult run_imo(const ManeuverContext& ctx, const ShipData& ship, EventLocation location);
 
 /// Fits X coefficients (when the ship has propulsion data), computes the stability, and
 /// runs every maneuver of `spec`. A maneuver whose simulation diverges is kept with its

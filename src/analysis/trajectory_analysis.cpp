@@ -122,6 +122,42 @@ ZigzagMeasures zigzag_measures(const Trajectory& tr, const std::vector<double>& 
   return m;
 }
 
+double track_distance(const Trajectory& tr, double t) {
+  const auto& s = tr.samples();
+  double total = 0;
+  for (std::size_t i = 0; i + 1 < s.size() && s[i].t < t; ++i) {
+    const double a = s[i].t, b = std::min(s[i + 1].t, t);
+    const double m = 0.5 * (a + b);
+    total += (b - a) / 6.0 * (tr.at(a).speed() + 4 * tr.at(m).speed() + tr.at(b).speed());
+  }
+  return total;
+}
+
+InitialTurning initial_turning(const Trajectory& tr, double rudder, double angle, EventLocation location) {
+  InitialTurning out;
+  out.rudder = rudder;
+  if (tr.size() < 2) return out;
+  const double psi0 = tr.front().x.psi;
+  out.time = first_crossing(tr, [&](const State& x) { return std::abs(x.psi - psi0) - angle; }, location);
+  if (out.time) {
+    out.distance = track_distance(tr, *out.time);
+    out.advance = tr.at(*out.time).x0;
+  }
+  return out;
+}
+
+PullOutMeasures pull_out_measures(const Trajectory& tr, double rudder, double t_release) {
+  PullOutMeasures m;
+  m.rudder = rudder;
+  m.release_yaw_rate = tr.at(t_release).r;
+  m.residual_yaw_rate = tr.back().x.r;
+  return m;
+}
+
+bool pull_out_stable(const PullOutMeasures& a, const PullOutMeasures& b, double tolerance) {
+  return std::abs(a.residual_yaw_rate - b.residual_yaw_rate) < tolerance;
+}
+
 SpiralPoint spiral_point(const Trajectory& tr, double rudder, double t_start, double t_end,
                          bool steady) {
   SpiralPoint p;

@@ -42,6 +42,64 @@ ordered_json run_status(const RunResult& r, bool time_limit_completes = false) {
 
 }  // namespace
 
+ordered_json imo_json(const ImoResult& imo) {
+  const imo::Assessment& a = imo.assessment;
+  ordered_json o;
+  o["standard"] = "IMO Resolution MSC.137(76), explanatory notes MSC/Circ.1053";
+  o["length_m"] = number(a.length);
+  o["speed_m_s"] = number(a.speed);
+  o["l_over_v_s"] = number(a.l_over_v());
+  o["passes"] = a.passes();
+  ordered_json criteria = ordered_json::array();
+  for (const imo::Criterion& c : a.criteria) {
+    ordered_json k;
+    k["name"] = c.name;
+    k["paragraph"] = c.reference;
+    k["unit"] = c.unit;
+    k["value"] = number(c.value);
+    k["limit"] = number(c.limit);
+    k["margin"] = c.assessed() ? number(c.margin()) : ordered_json(nullptr);
+    k["verdict"] = !c.assessed() ? "not assessed" : c.passes() ? "pass" : "fail";
+    k["note"] = c.note;
+    criteria.push_back(std::move(k));
+  }
+  o["criteria"] = criteria;
+  ordered_json initial = ordered_json::array();
+  for (const InitialTurningResult& r : imo.initial) {
+    ordered_json k;
+    k["rudder_deg"] = given_degrees(r.measures.rudder);
+    k["time_s"] = number(r.measures.time);
+    k["distance_m"] = number(r.measures.distance);
+    k["advance_m"] = number(r.measures.advance);
+    k["run"] = run_status(r.run.result);
+    initial.push_back(std::move(k));
+  }
+  o["initial_turning"] = initial;
+  ordered_json turns = ordered_json::array();
+  for (const TurningResult& t : imo.turns) {
+    ordered_json k;
+    k["rudder_deg"] = given_degrees(t.parameters.rudder);
+    k["advance_90_m"] = number(t.parameters.advance_90);
+    k["tactical_diameter_m"] = number(t.parameters.tactical_diameter);
+    k["run"] = run_status(t.run.result);
+    turns.push_back(std::move(k));
+  }
+  o["turns"] = turns;
+  ordered_json zz = ordered_json::array();
+  for (const ZigzagResult& z : imo.zigzags) {
+    ordered_json k;
+    k["rudder_deg"] = given_degrees(z.run.spec.rudder);
+    k["heading_deg"] = given_degrees(z.run.spec.heading);
+    k["first_rudder_deg"] = given_degrees(z.run.spec.first_side * z.run.spec.rudder);
+    k["overshoots_deg"] = numbers(z.measures.overshoots, 1.0 / units::kDegree);
+    k["period_s"] = number(z.measures.period);
+    k["run"] = run_status(z.run.result, true);
+    zz.push_back(std::move(k));
+  }
+  o["zigzags"] = zz;
+  return o;
+}
+
 ordered_json history_json(const Trajectory& trajectory) {
   ordered_json rows = ordered_json::array();
   for (const Sample& s : trajectory.samples()) {
@@ -215,6 +273,50 @@ ordered_json results_json(const Prediction& p) {
   } else {
     j["spiral"] = nullptr;
   }
+  {
+    ordered_json pulls = ordered_json::array();
+    for (const PullOutResult& r : p.pull_outs) {
+      ordered_json o;
+      o["rudder_deg"] = given_degrees(r.run.rudder);
+      o["release_time_s"] = number(r.run.t_release);
+      o["release_yaw_rate_deg_s"] = number(deg(r.measures.release_yaw_rate));
+      o["residual_yaw_rate_deg_s"] = number(deg(r.measures.residual_yaw_rate));
+      o["run"] = run_status(r.run.result, true);
+      o["history"] = history_json(r.run.trajectory);
+      pulls.push_back(std::move(o));
+    }
+    j["pull_outs"] = pulls;
+    // The verdict of the first turn to port and turn to starboard that both completed.
+    ordered_json verdict = nullptr;
+    for (std::size_t i = 0; i < p.pull_outs.size() && verdict.is_null(); ++i)
+      for (std::size_t k = i + 1; k < p.pull_outs.size() && verdict.is_null(); ++k) {
+        const PullOutResult &a = p.pull_outs[i], &b = p.pull_outs[k];
+        if (a.run.rudder * b.run.rudder < 0 && a.run.result.ok() && b.run.result.ok())
+          verdict = pull_out_stable(a.measures, b.measures);
+      }
+    j["pull_out_stable"] = verdict;
+  }
+  if (p.reverse_spiral) {
+    ordered_json points = ordered_json::array();
+    for (const ReversePoint& r : p.reverse_spiral->points) {
+      ordered_json o;
+      o["commanded_yaw_rate_deg_s"] = number(std::round(deg(r.commanded_yaw_rate) * 1e9) / 1e9);
+      o["mean_yaw_rate_deg_s"] = number(deg(r.mean_yaw_rate));
+      o["mean_rudder_deg"] = number(deg(r.mean_rudder));
+      o["speed_kn"] = number(r.speed / units::kKnot);
+      o["time_s"] = number(r.time);
+      o["steady"] = r.steady;
+      o["rudder_limited"] = r.rudder_limited;
+      points.push_back(std::move(o));
+    }
+    ordered_json o;
+    o["points"] = points;
+    o["run"] = run_status(p.reverse_spiral->result, true);
+    j["reverse_spiral"] = o;
+  } else {
+    j["reverse_spiral"] = nullptr;
+  }
+  j["imo"] = p.imo ? imo_json(*p.imo) : ordered_json(nullptr);
   j["warnings"] = p.warnings;
   return j;
 }

@@ -132,6 +132,16 @@ class Section {
     return n->value<std::string>();
   }
 
+  std::optional<bool> boolean(std::string_view k, bool required) {
+    const toml::node* n = node(k, required, "true or false");
+    if (!n) return std::nullopt;
+    if (!n->is_boolean()) {
+      d_.error(line_of(*n), key(k), fmt::format("expected true or false, found {}", type_name(*n)));
+      return std::nullopt;
+    }
+    return n->value<bool>();
+  }
+
   /// One of `choices`.
   std::optional<std::string> choice(std::string_view k, bool required, const std::vector<std::string>& choices) {
     std::string expected = "one of";
@@ -547,8 +557,48 @@ ShipFile parse(const toml::table& root, Diagnostics& d) {
       if (!(*h >= 180)) d.error(s.key_line("turning_heading_change_deg"), s.key("turning_heading_change_deg"), fmt::format("must be at least 180 deg (the tactical diameter), found {}", *h));
       else spec.turning_heading_change = units::rad(*h);
     }
+    if (auto imo = s.boolean("imo", false)) spec.imo = *imo;
+    else if (out.maneuvers_given) spec.imo = true;
+    if (auto v = s.numbers("pull_out_rudder_deg", false)) {
+      spec.pull_out_rudders.clear();
+      for (std::size_t i = 0; i < v->size(); ++i) {
+        if ((*v)[i] == 0)
+          d.error(s.key_line("pull_out_rudder_deg"), fmt::format("{}[{}]", s.key("pull_out_rudder_deg"), i),
+                  "a pull-out needs a non-zero rudder angle (port +, starboard -)");
+        check_angle(s, "pull_out_rudder_deg", (*v)[i]);
+        spec.pull_out_rudders.push_back(units::rad((*v)[i]));
+      }
+    }
     s.allow("zigzag");
     s.allow("spiral");
+    s.allow("reverse_spiral");
+    if (const toml::node* rn = s.present() ? root["maneuvers"].as_table()->get("reverse_spiral") : nullptr) {
+      Section rs(d, rn->as_table(), "maneuvers.reverse_spiral", line_of(*rn));
+      if (!rn->is_table()) d.error(line_of(*rn), "maneuvers.reverse_spiral", "expected a table [maneuvers.reverse_spiral]");
+      ReverseSpiralSpec reverse;
+      const auto from = rs.number("from_deg_s", true), to = rs.number("to_deg_s", true), step = rs.number("step_deg_s", true);
+      if (step && !(*step > 0))
+        d.error(rs.key_line("step_deg_s"), rs.key("step_deg_s"), fmt::format("must be positive, found {}", *step));
+      else if (from && to && step) {
+        const double n = std::floor(std::abs(*to - *from) / *step + 1e-9);
+        if (n > 1000)
+          d.error(rs.key_line("step_deg_s"), rs.key("step_deg_s"),
+                  fmt::format("{} yaw rates from {} to {} deg/s; at most 1001 are run", n + 1, *from, *to));
+        else
+          for (int k = 0; k <= static_cast<int>(n); ++k)
+            reverse.yaw_rates.push_back(units::rad(*from + (*to > *from ? 1 : -1) * k * *step));
+      }
+      if (auto m = rs.number("max_time_s", false)) {
+        if (!(*m > 0)) d.error(rs.key_line("max_time_s"), rs.key("max_time_s"), fmt::format("must be positive, found {}", *m));
+        else reverse.max_time = *m;
+      }
+      if (auto kp = rs.number("gain_s", false)) {
+        if (!(*kp > 0)) d.error(rs.key_line("gain_s"), rs.key("gain_s"), fmt::format("must be positive, found {}", *kp));
+        else reverse.kp = *kp;
+      }
+      rs.finish();
+      spec.reverse_spiral = reverse;
+    }
     if (const toml::node* zn = s.present() ? root["maneuvers"].as_table()->get("zigzag") : nullptr) {
       const toml::array* arr = zn->as_array();
       if (!arr || !arr->is_array_of_tables()) {
@@ -616,6 +666,8 @@ ShipFile parse(const toml::table& root, Diagnostics& d) {
       tc.erase(std::remove_if(tc.begin(), tc.end(), [&](double a) { return std::abs(a) > max; }), tc.end());
       auto& zz = spec.zigzags;
       zz.erase(std::remove_if(zz.begin(), zz.end(), [&](const ZigzagSpec& z) { return z.rudder > max; }), zz.end());
+      auto& po = spec.pull_out_rudders;
+      po.erase(std::remove_if(po.begin(), po.end(), [&](double a) { return std::abs(a) > max; }), po.end());
       const bool spiral_too_big = spec.spiral && spec.spiral->dsm[0] > max;
       if (spiral_too_big) spec.spiral.reset();
       if (tr.size() != before || spiral_too_big)

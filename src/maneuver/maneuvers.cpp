@@ -1,5 +1,6 @@
 #include "shipman/maneuver/maneuvers.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 
@@ -96,6 +97,87 @@ SpiralRun run_spiral(const ManeuverContext& ctx, const SpiralSpec& spec) {
     step.t_end = sim.time();
     step.steady = run.result.status == RunStatus::ConditionMet;
     run.steps.push_back(step);
+    if (!run.result.ok()) break;
+  }
+  run.trajectory = sim.take_trajectory();
+  return run;
+}
+
+PullOutRun run_pull_out(const ManeuverContext& ctx, double rudder, double turn_time,
+                        double decay_time, const SpiralSpec& steady) {
+  Simulator sim(*ctx.model, ctx.gear, ctx.integrator);
+  sim.reset(ctx.initial, ctx.initial_rudder);
+  sim.order_rudder(rudder);
+  PullOutRun run;
+  run.rudder = rudder;
+  const double settled_from = sim.rudder().arrival_time() + steady.steady_window;
+  const StopCondition is_steady = [&](const Trajectory& tr) {
+    const Sample& now = tr.back();
+    if (now.t < settled_from) return false;
+    const State before = tr.at(now.t - steady.steady_window);
+    return std::abs(now.x.r - before.r) < steady.yaw_rate_tolerance &&
+           std::abs(now.x.speed() - before.speed()) < steady.speed_tolerance;
+  };
+  run.result = sim.run_until(turn_time, {}, is_steady);
+  if (run.result.ok()) {
+    sim.order_rudder(ctx.initial_rudder);
+    run.t_release = sim.time();
+    run.result = sim.run_until(sim.time() + decay_time);
+  }
+  run.trajectory = sim.take_trajectory();
+  return run;
+}
+
+ReverseSpiralRun run_reverse_spiral(const ManeuverContext& ctx, const ReverseSpiralSpec& spec) {
+  Simulator sim(*ctx.model, ctx.gear, ctx.integrator);
+  sim.reset(ctx.initial, ctx.initial_rudder);
+  ReverseSpiralRun run;
+  double integral = 0;
+  // Start the integral where the rudder already is, so the autopilot takes over smoothly.
+  if (spec.ki != 0) integral = ctx.initial_rudder / spec.ki;
+  for (const double target : spec.yaw_rates) {
+    ReversePoint point;
+    point.commanded_yaw_rate = target;
+    const double t_start = sim.time();
+    std::vector<std::pair<double, double>> recent;  // (r, rudder) at each control tick
+    const std::size_t window = static_cast<std::size_t>(std::lround(spec.settle_window / spec.control_period));
+    while (sim.time() - t_start < spec.max_time) {
+      const double error = sim.state().r - target;
+      integral += error * spec.control_period;
+      const double command = std::clamp(spec.kp * error + spec.ki * integral, -ctx.gear.max_angle, ctx.gear.max_angle);
+      if (std::abs(command) >= ctx.gear.max_angle) integral -= error * spec.control_period;  // anti-windup
+      sim.order_rudder(command);
+      run.result = sim.run_until(sim.time() + spec.control_period);
+      if (!run.result.ok()) break;
+      recent.emplace_back(sim.state().r, sim.rudder().angle(sim.time()));
+      if (recent.size() > window) recent.erase(recent.begin());
+      if (recent.size() == window) {
+        double r_lo = recent.front().first, r_hi = r_lo, d_lo = recent.front().second, d_hi = d_lo;
+        for (const auto& [r, d] : recent) {
+          r_lo = std::min(r_lo, r);
+          r_hi = std::max(r_hi, r);
+          d_lo = std::min(d_lo, d);
+          d_hi = std::max(d_hi, d);
+        }
+        if (std::abs(r_lo - target) < spec.tolerance && std::abs(r_hi - target) < spec.tolerance &&
+            d_hi - d_lo < spec.rudder_tolerance) {
+          point.steady = true;
+          break;
+        }
+      }
+    }
+    double r_sum = 0, d_sum = 0;
+    for (const auto& [r, d] : recent) {
+      r_sum += r;
+      d_sum += d;
+    }
+    const double n = recent.empty() ? 1.0 : static_cast<double>(recent.size());
+    point.mean_yaw_rate = r_sum / n;
+    point.mean_rudder = d_sum / n;
+    point.rudder_limited = std::abs(point.mean_rudder) > ctx.gear.max_angle - 1e-3 * units::kDegree;
+    point.speed = sim.state().speed();
+    point.time = sim.time() - t_start;
+    run.points.push_back(point);
     if (!run.result.ok()) break;
   }
   run.trajectory = sim.take_trajectory();

@@ -1,5 +1,6 @@
 #include "shipman/report/text_report.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <fmt/format.h>
 #include <vector>
@@ -112,7 +113,72 @@ std::string plant_sentence(const PowerPlant& plant) {
                      kind, plant.torque_exponent);
 }
 
+std::string upper(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return s;
+}
+
 }  // namespace
+
+std::string imo_table(const ImoResult& imo, bool imperial) {
+  const Printing pr(imperial);
+  const imo::Assessment& a = imo.assessment;
+  std::string out;
+  auto line = [&](const std::string& s) { out += s + "\n"; };
+  line("IMO STANDARDS FOR SHIP MANOEUVRABILITY (RESOLUTION MSC.137(76), MSC/CIRC.1053)");
+  line("");
+  line(fmt::format("L = {:.1f} {} (LENGTH BETWEEN PERPENDICULARS)   V = {:.2f} KNOTS = {:.3f} M/SEC (APPROACH SPEED)   L/V = {:.1f} SEC",
+                   a.length / pr.length, pr.length_name, a.speed / units::kKnot, a.speed, a.l_over_v()));
+  line("");
+  line(fmt::format("{:<56}{:>7}{:>10}{:>10}{:>10}  {}", "CRITERION", "PARA.", "VALUE", "LIMIT", "MARGIN", "VERDICT"));
+  line("");
+  int not_assessed = 0, failed = 0;
+  for (const imo::Criterion& c : a.criteria) {
+    const std::string unit = c.unit == "L" ? " L" : " D";
+    auto cell = [&](const std::optional<double>& v) {
+      return v ? fmt::format("{:>10}", fmt::format("{:.2f}{}", *v, unit)) : fmt::format("{:>10}", "-");
+    };
+    const char* verdict = !c.assessed() ? "NOT ASSESSED" : c.passes() ? "PASS" : "FAIL";
+    not_assessed += !c.assessed();
+    failed += c.assessed() && !c.passes();
+    line(fmt::format("{:<56}{:>7}{}{}{}  {}", upper(c.name), c.reference, cell(c.value), cell(c.limit),
+                     c.assessed() ? cell(c.margin()) : cell(std::nullopt), verdict));
+    if (!c.assessed() && !c.note.empty()) line("      " + upper(c.note));
+  }
+  line("");
+  line("(VALUES IN SHIP LENGTHS L OR IN DEG (D); MARGIN = LIMIT - VALUE, POSITIVE WHEN THE CRITERION IS MET)");
+  line("");
+  if (failed)
+    line(fmt::format("VERDICT: FAILS {} OF {} ASSESSED CRITERIA", failed, a.criteria.size() - not_assessed));
+  else
+    line(fmt::format("VERDICT: MEETS ALL {} ASSESSED CRITERIA", a.criteria.size() - not_assessed));
+  if (not_assessed) line(fmt::format("         ({} NOT ASSESSED, SEE ABOVE)", not_assessed));
+  line("");
+  line("INITIAL TURNING (10 DEG RUDDER, TO 10 DEG CHANGE OF HEADING)");
+  line(fmt::format("{:>10}{:>10}{:>14}{:>12}{:>10}", "RUDDER", "TIME", "DISTANCE", "ADVANCE", "DIST/L"));
+  line(fmt::format("{:>10}{:>10}{:>14}{:>12}{:>10}", "DEG", "SEC", pr.length_name, pr.length_name, ""));
+  for (const InitialTurningResult& r : imo.initial) {
+    const InitialTurning& m = r.measures;
+    line(fmt::format("{:10.1f}{:>10}{:>14}{:>12}{:>10}", deg(m.rudder), m.time ? fmt::format("{:.1f}", *m.time) : "-",
+                     m.distance ? fmt::format("{:.0f}", *m.distance / pr.length) : "-",
+                     m.advance ? fmt::format("{:.0f}", *m.advance / pr.length) : "-",
+                     m.distance ? fmt::format("{:.2f}", *m.distance / a.length) : "-") +
+         (r.run.result.ok() ? "" : "  FAILED"));
+  }
+  line("");
+  line("ZIG-ZAGS (OVERSHOOT ANGLES IN DEG)");
+  for (const ZigzagResult& z : imo.zigzags) {
+    std::string ov = fmt::format("  {:.0f}/{:.0f} FIRST RUDDER TO {:<10}", deg(z.run.spec.rudder), deg(z.run.spec.heading),
+                                 z.run.spec.first_side < 0 ? "STARBOARD" : "PORT");
+    for (std::size_t i = 0; i < std::min<std::size_t>(z.measures.overshoots.size(), 6); ++i)
+      ov += fmt::format("{:7.1f}", deg(z.measures.overshoots[i]));
+    if (!z.run.result.ok()) ov += "  FAILED";
+    line(ov);
+  }
+  line("");
+  line("STOPPING ABILITY IS NOT ASSESSED: IT NEEDS AN ASTERN-THRUST MODEL (DOCS/IMO.MD).");
+  return out;
+}
 
 std::string text_report(const Prediction& p) {
   const Printing pr(p.ship.display.imperial);
@@ -345,6 +411,73 @@ std::string text_report(const Prediction& p) {
       ++row;
     }
     if (!p.spiral->run.result.ok()) pages.line("  MANEUVER FAILED: " + p.spiral->run.result.message);
+  }
+
+  // Pull-outs
+  if (!p.pull_outs.empty()) {
+    contents.emplace_back("PULL-OUT TESTS", pages.begin("pull-out"));
+    pages.line("PULL-OUT TESTS");
+    pages.line("(STEADY TURN, THEN RUDDER BACK TO THE INITIAL ANGLE. A STABLE SHIP SETTLES TO THE SAME RESIDUAL RATE");
+    pages.line(" FROM BOTH SIDES - ZERO WHEN THE INITIAL RUDDER HOLDS A STRAIGHT COURSE; AN UNSTABLE ONE KEEPS TURNING)");
+    pages.line("");
+    pages.line(fmt::format("{:>10}{:>12}{:>16}{:>16}{:>12}", "RUDDER", "RELEASED", "YAW RATE AT", "RESIDUAL", "RUN"));
+    pages.line(fmt::format("{:>10}{:>12}{:>16}{:>16}{:>12}", "ANGLE", "AT", "RELEASE", "YAW RATE", "AFTER"));
+    pages.line(fmt::format("{:>10}{:>12}{:>16}{:>16}{:>12}", "DEG", "SEC", "DEG/SEC", "DEG/SEC", "SEC"));
+    pages.line("");
+    for (const PullOutResult& r : p.pull_outs) {
+      const double end = r.run.trajectory.size() ? r.run.trajectory.back().t : 0.0;
+      pages.line(fmt::format("{:10.1f}{:12.0f}{:16.4f}{:16.4f}{:12.0f}", deg(r.run.rudder), r.run.t_release,
+                             deg(r.measures.release_yaw_rate), deg(r.measures.residual_yaw_rate), end - r.run.t_release) +
+                 (r.run.result.ok() ? "" : "  FAILED: " + r.run.result.message));
+    }
+    // A verdict when there is a turn to each side.
+    for (std::size_t i = 0; i < p.pull_outs.size(); ++i)
+      for (std::size_t k = i + 1; k < p.pull_outs.size(); ++k) {
+        const auto &a = p.pull_outs[i], &b = p.pull_outs[k];
+        if (a.run.rudder * b.run.rudder >= 0 || !a.run.result.ok() || !b.run.result.ok()) continue;
+        const double diff = deg(std::abs(a.measures.residual_yaw_rate - b.measures.residual_yaw_rate));
+        pages.line("");
+        pages.line(pull_out_stable(a.measures, b.measures)
+                       ? fmt::format("{:.1f}/{:.1f} DEG: RESIDUAL RATES DIFFER BY {:.4f} DEG/SEC - DIRECTIONALLY STABLE",
+                                     deg(a.run.rudder), deg(b.run.rudder), diff)
+                       : fmt::format("{:.1f}/{:.1f} DEG: RESIDUAL RATES DIFFER BY {:.4f} DEG/SEC - DIRECTIONALLY UNSTABLE "
+                                     "(THE SHIP KEEPS TURNING)", deg(a.run.rudder), deg(b.run.rudder), diff));
+      }
+  }
+
+  // Reverse spiral
+  if (p.reverse_spiral) {
+    const int rows_per_page = 50;
+    int row = 0;
+    for (const ReversePoint& r : p.reverse_spiral->points) {
+      if (row % rows_per_page == 0) {
+        const int n = pages.begin("reverse spiral");
+        if (row == 0) contents.emplace_back("REVERSE SPIRAL (BECH)", n);
+        pages.line(row == 0 ? "REVERSE SPIRAL (BECH): AUTOPILOT HOLDS EACH YAW RATE, MEAN RUDDER RECORDED"
+                            : "REVERSE SPIRAL (CONTINUED)");
+        pages.line("");
+        pages.line(fmt::format("{:>12}{:>12}{:>12}{:>12}{:>12}", "COMMANDED", "MEAN", "MEAN", "SPEED", "TIME"));
+        pages.line(fmt::format("{:>12}{:>12}{:>12}{:>12}{:>12}", "YAW RATE", "YAW RATE", "RUDDER", "", "TAKEN"));
+        pages.line(fmt::format("{:>12}{:>12}{:>12}{:>12}{:>12}", "DEG/SEC", "DEG/SEC", "DEG", "KNOTS", "SEC"));
+        pages.line("");
+      }
+      pages.line(fmt::format("{:12.3f}{:12.4f}{:12.2f}{:12.2f}{:12.0f}{}", deg(r.commanded_yaw_rate),
+                             deg(r.mean_yaw_rate), deg(r.mean_rudder), r.speed / units::kKnot, r.time,
+                             r.rudder_limited ? "  (RUDDER LIMIT: NOT REACHABLE)" : r.steady ? "" : "  (NOT STEADY)"));
+      ++row;
+    }
+    if (!p.reverse_spiral->result.ok()) pages.line("  MANEUVER FAILED: " + p.reverse_spiral->result.message);
+  }
+
+  // IMO
+  if (p.imo) {
+    contents.emplace_back("IMO MANOEUVRABILITY CRITERIA", pages.begin("imo"));
+    std::string table = imo_table(*p.imo, pr.imperial);
+    table.pop_back();
+    std::size_t start = 0;
+    for (std::size_t end; (end = table.find('\n', start)) != std::string::npos; start = end + 1)
+      pages.line(table.substr(start, end - start));
+    pages.line(table.substr(start));
   }
 
   // Contents page first.

@@ -43,6 +43,35 @@ ZigzagMeasures zigzag_measures(const Trajectory& trajectory,
                                const std::vector<double>& execute_times, double heading,
                                EventLocation location);
 
+/// Distance travelled along the track from the first sample to time t [m] (integral of
+/// the total speed, Simpson's rule on the Hermite interpolant).
+double track_distance(const Trajectory& trajectory, double t);
+
+/// Initial turning (IMO): the heading change `angle` [rad] is reached at `time` [s], having
+/// travelled `distance` [m] along the track, at `advance` [m] along the original course.
+struct InitialTurning {
+  double rudder = 0;
+  std::optional<double> time, distance, advance;
+};
+InitialTurning initial_turning(const Trajectory& trajectory, double rudder, double angle,
+                               EventLocation location);
+
+/// Pull-out: yaw rate at release and the residual yaw rate at the end [rad/s].
+struct PullOutMeasures {
+  double rudder = 0;
+  double release_yaw_rate = 0;
+  double residual_yaw_rate = 0;
+};
+PullOutMeasures pull_out_measures(const Trajectory& trajectory, double rudder, double t_release);
+
+/// The pull-out verdict from a turn to each side: a directionally stable ship settles to
+/// the same residual yaw rate after both (zero when the rudder returns to the
+/// straight-course angle); an unstable one keeps turning, each side its own way, so
+/// the residual rates differ by the height of its spiral loop. Stable when they differ
+/// by less than `tolerance` [rad/s] (default 0.005 deg/s).
+inline constexpr double kPullOutTolerance = 0.005 * 3.141592653589793 / 180;
+bool pull_out_stable(const PullOutMeasures& a, const PullOutMeasures& b, double tolerance = kPullOutTolerance);
+
 /// One steady spiral point (the report's pages 9-10).
 struct SpiralPoint {
   double rudder = 0;           ///< [rad]

@@ -15,4 +15,8 @@ nlohmann::ordered_json results_json(const Prediction& p);
 /// heading_deg, yaw_rate_deg_s, drift_deg.
 nlohmann::ordered_json history_json(const Trajectory& trajectory);
 
+/// The "imo" section: L, V, L/V, the verdict, each criterion (value, limit, margin,
+/// verdict, note) and the measures of the maneuvers it was judged on.
+nlohmann::ordered_json imo_json(const ImoResult& imo);
+
 }  // namespace shipman

@@ -84,4 +84,46 @@ struct SpiralRun {
 };
 SpiralRun run_spiral(const ManeuverContext& ctx, const SpiralSpec& spec);
 
+/// Pull-out: turn with `rudder` [rad] until steady (`steady` criterion of a spiral step,
+/// at most `turn_time` s), then rudder back to the initial angle and run `decay_time` s.
+struct PullOutRun {
+  double rudder = 0;
+  double t_release = 0;  ///< when the rudder was returned [s]
+  Trajectory trajectory;
+  RunResult result;
+};
+PullOutRun run_pull_out(const ManeuverContext& ctx, double rudder, double turn_time,
+                        double decay_time, const SpiralSpec& steady);
+
+/// Reverse spiral (Bech): an autopilot holds each commanded yaw rate in turn; the rudder
+/// it needs is recorded. PI law on the yaw-rate error every `control_period` s:
+/// delta_c = clamp(Kp (r - r_c) + Ki * integral(r - r_c), +-max); the steering gear
+/// follows the order. A point is steady when over `settle_window` s the yaw rate stayed
+/// within `tolerance` of r_c and the rudder moved less than `rudder_tolerance`.
+struct ReverseSpiralSpec {
+  std::vector<double> yaw_rates;  ///< commanded r_c [rad/s], in the order run
+  double kp = 20.0;               ///< [rad of rudder per rad/s] = [s]
+  double ki = 0.5;                ///< [rad of rudder per rad]
+  double control_period = 1.0;    ///< [s]
+  double max_time = 1800;         ///< per point [s]
+  double settle_window = 60;      ///< [s]
+  double tolerance = 2e-3 * 3.141592653589793 / 180;         ///< [rad/s]
+  double rudder_tolerance = 0.02 * 3.141592653589793 / 180;  ///< [rad]
+};
+struct ReversePoint {
+  double commanded_yaw_rate = 0;  ///< [rad/s]
+  double mean_yaw_rate = 0;       ///< over the settle window [rad/s]
+  double mean_rudder = 0;         ///< [rad]
+  double speed = 0;               ///< [m/s]
+  double time = 0;                ///< time taken [s]
+  bool steady = false;
+  bool rudder_limited = false;    ///< the autopilot's order reached the maximum rudder
+};
+struct ReverseSpiralRun {
+  std::vector<ReversePoint> points;
+  Trajectory trajectory;
+  RunResult result;
+};
+ReverseSpiralRun run_reverse_spiral(const ManeuverContext& ctx, const ReverseSpiralSpec& spec);
+
 }  // namespace shipman

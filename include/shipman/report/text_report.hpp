@@ -10,4 +10,9 @@ namespace shipman {
 
 std::string text_report(const Prediction& p);
 
+/// The IMO page: L, V and L/V, one line per criterion (value, limit, margin, verdict;
+/// lengths in ship lengths L), the notes, the verdict, and the measures of the IMO
+/// maneuvers (initial turning, zig-zag overshoots). `imperial` prints lengths in feet.
+std::string imo_table(const ImoResult& imo, bool imperial);
+
 }  // namespace shipman
