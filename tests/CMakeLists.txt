@@ -48,6 +48,16 @@ shipman_cli_test(predict_report_imo_page 0 "IMO MANOEUVRABILITY CRITERIA .* PAGE
 shipman_cli_test(predict_pull_out_verdict 0 "DIRECTIONALLY STABLE" ${SHIPMAN_EXE} predict ${MARINER} --no-imo --no-spiral)
 shipman_cli_test(bad_pull_out_option 1 "--pull-out: rudder angle 0 deg must be non-zero" ${SHIPMAN_EXE} predict ${MARINER} --pull-out 0)
 shipman_cli_test(bad_reverse_spiral_option 1 "--reverse-spiral: expected FROM,TO,STEP" ${SHIPMAN_EXE} predict ${MARINER} --reverse-spiral -0.5,0.5,0)
+# Plausible-but-suspicious data: a warning naming file, line and key; the run goes on.
+shipman_cli_test(warn_coefficient_sign 0 "warn_sign.toml:70: coefficients.YV: YV > 0 is unusual" ${SHIPMAN_EXE} check ${BAD}/warn_sign.toml)
+shipman_cli_test(warn_coefficient_magnitude 0 "warn_magnitude.toml:89: coefficients.NV: -26350e-5 is more than 10 times"
+                 ${SHIPMAN_EXE} check ${BAD}/warn_magnitude.toml)
+shipman_cli_test(warn_unstable 0 "stability criterion C = .* is not positive" ${SHIPMAN_EXE} check ${BAD}/warn_sign.toml)
+shipman_cli_test(bad_rtol_option 2 "--rtol: expected a tolerance from 1e-14 to 1e-2, found 0" ${SHIPMAN_EXE} predict ${MARINER} --rtol 0)
+shipman_cli_test(bad_zigzag_side 1 "--zigzag: expected RUDDER/HEADING" ${SHIPMAN_EXE} predict ${MARINER} --zigzag 20/20/sideways)
+shipman_cli_test(bad_spiral_dsm_count 1 "--spiral-dsm: expected 4 angles DSM1..DSM4, found 3" ${SHIPMAN_EXE} predict ${MARINER} --spiral-dsm 25,0,-25)
+shipman_cli_test(bad_turning_rudder 1 "--turning-rudders: rudder angle 50 deg must be non-zero and at most" ${SHIPMAN_EXE} predict ${MARINER} --turning-rudders 50)
+shipman_cli_test(bad_unknown_option 2 "The following argument was not expected: --frobnicate" ${SHIPMAN_EXE} predict ${MARINER} --frobnicate)
 shipman_cli_test(bad_zigzag_option 1 "--zigzag: expected RUDDER/HEADING" ${SHIPMAN_EXE} predict ${MARINER} --zigzag 20x20)
 
 # Bad input: one clear message naming file, line and key; nothing is written.
@@ -65,7 +75,17 @@ foreach(case_regex
     "thrust_deduction|thrust_deduction.toml:27: propeller.thrust_deduction: must be in \\[0, 1\\), found 1"
     "mass_matrix|mass_matrix.toml:88: coefficients.NRDOT: NRDOT = Iz. - Nrdot. must be positive, found -82.9"
     "bad_toml|bad_toml.toml:46: not valid TOML"
-    "rudder_beyond_max|rudder_beyond_max.toml:112: maneuvers.zigzag\\[0\\].rudder_deg: rudder angle 45 deg exceeds")
+    "rudder_beyond_max|rudder_beyond_max.toml:112: maneuvers.zigzag\\[0\\].rudder_deg: rudder angle 45 deg exceeds"
+    "missing_required_key|missing_required_key.toml:46: steering.rate: missing; expected an angular rate"
+    "open_water_not_increasing|open_water_not_increasing.toml:42: open_water.J\\[2\\]: values must be strictly increasing, found 0.5 after 0.5"
+    "wake_fraction|wake_fraction.toml:26: propeller.wake_fraction: must be in \\[0, 1\\), found 1.2"
+    "max_angle_90|max_angle_90.toml:49: steering.max_angle: must be at most 90 deg, found 120.0 deg"
+    "zigzag_single_brackets|zigzag_single_brackets.toml:124: not valid TOML: .*cannot redefine existing table 'maneuvers.zigzag'"
+    "reverse_spiral_step|reverse_spiral_step.toml:133: maneuvers.reverse_spiral.step_deg_s: must be positive, found 0"
+    "wrong_type_array|wrong_type_array.toml:108: maneuvers.turning_parameter_rudder_deg: expected an array of numbers, found the string"
+    "negative_rate|negative_rate.toml:47: steering.rate: must be positive, found \"-3.0 deg/s\""
+    "empty|empty.toml: ship: missing section \\[ship\\]"
+    "binary|binary.toml:1: not valid TOML")
   string(REPLACE "|" ";" parts "${case_regex}")
   list(GET parts 0 case)
   list(GET parts 1 regex)
@@ -73,4 +93,6 @@ foreach(case_regex
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh ${SHIPMAN_EXE} ${BAD}/${case}.toml "${regex}")
 endforeach()
 
+add_test(NAME cli.sigint_keeps_outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/sigint.sh ${SHIPMAN_EXE} ${MARINER})
 add_test(NAME cli.outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/outputs.sh ${SHIPMAN_EXE} ${MARINER} ${BAD}/divergent.toml)
+

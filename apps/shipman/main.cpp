@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fmt/format.h>
 #include <iostream>
+#include <malloc.h>
 #include <sstream>
 
 #include "shipman/core/atomic_file.hpp"
@@ -45,6 +46,7 @@ struct PredictArgs {
   std::vector<double> pull_outs;
   std::vector<double> reverse_spiral;  ///< FROM,TO,STEP [deg/s]
   bool no_reverse_spiral = false;
+  bool no_pull_out = false;
   bool imo_only = false;               ///< `shipman imo`: the IMO maneuvers and table only
   bool json = false;
   bool quiet = false;
@@ -181,7 +183,7 @@ int run_predict(const PredictArgs& a) {
     if (r.size() != 3 || !(r[2] > 0) || std::abs(r[1] - r[0]) / r[2] > 1000)
       throw InputError({{"", 0, "--reverse-spiral",
                          fmt::format("expected FROM,TO,STEP in deg/s with STEP > 0 and at most 1000 steps, e.g. "
-                                     "-0.6,0.6,0.05; found {} value(s)", r.size())}});
+                                     "-0.6,0.6,0.05; found {}", fmt::join(r, ","))}});
     ReverseSpiralSpec reverse = spec.reverse_spiral.value_or(ReverseSpiralSpec{});
     reverse.yaw_rates.clear();
     const double n = std::floor(std::abs(r[1] - r[0]) / r[2] + 1e-9);
@@ -190,6 +192,7 @@ int run_predict(const PredictArgs& a) {
     spec.reverse_spiral = reverse;
   }
   if (a.no_reverse_spiral) spec.reverse_spiral.reset();
+  if (a.no_pull_out) spec.pull_out_rudders.clear();
   if (a.imo_only) {
     spec = PredictionSpec{};
     spec.imo = true;
@@ -246,7 +249,12 @@ int run_predict(const PredictArgs& a) {
     if (p.spiral) add("spiral.csv", history_csv(p.spiral->run.trajectory));
     for (const auto& r : p.pull_outs) add(fmt::format("pull_out_{}.csv", angle_tag(r.run.rudder)), history_csv(r.run.trajectory));
     if (p.reverse_spiral) add("reverse_spiral.csv", history_csv(p.reverse_spiral->trajectory));
-    for (const auto& [path, content] : files) write_file_atomically(path, content);
+    {
+      // An interrupt while writing takes effect after the last rename: DIR holds either
+      // the previous outputs or this run's, never a mix.
+      const DeferredSignals defer;
+      for (const auto& [path, content] : files) write_file_atomically(path, content);
+    }
     if (!a.quiet) {
       std::cerr << fmt::format("shipman: wrote {} files to {}/:", files.size(), dir.string());
       for (const auto& f : files) std::cerr << " " << f.first.filename().string();
@@ -290,7 +298,28 @@ int run_check(const std::string& path) {
 
 }  // namespace
 
+/// CLI11's Range prints its bounds with %f (1e-14 as 0.000000): say it plainly.
+static const CLI::Validator kToleranceRange(
+    [](std::string& text) -> std::string {
+      double v = 0;
+      try {
+        std::size_t used = 0;
+        v = std::stod(text, &used);
+        if (used != text.size()) throw std::invalid_argument(text);
+      } catch (const std::exception&) {
+        return "expected a number, found \"" + text + "\"";
+      }
+      if (!(v >= 1e-14 && v <= 1e-2)) return "expected a tolerance from 1e-14 to 1e-2, found " + text;
+      return {};
+    },
+    "1e-14..1e-2");
+
 int main(int argc, char** argv) {
+  // Trajectories are large vectors that grow by doubling; keep freed memory in the heap
+  // for the next maneuver instead of returning it to the kernel and faulting it back in
+  // page by page (4x the time of the classic standard set on this machine; bench/README.md).
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 512 << 20);
   CLI::App app{"shipman - prediction of the standard maneuvers of surface ships\n"
                "(turning circle, zig-zag, spiral) from the nonlinear Abkowitz model;\n"
                "the successor of DTMB program XPMC (Strom-Tejsen, 1965)."};
@@ -313,7 +342,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"adaptive", "classic"}));
   predict_cmd->add_option("--step", a.step, "Classic integrator step [s]")->check(CLI::PositiveNumber)->default_val(1.0);
   predict_cmd->add_option("--rtol", a.rel_tol, "Adaptive integrator error tolerance (relative and absolute)")
-      ->check(CLI::Range(1e-14, 1e-2))->default_val(1e-9);
+      ->check(kToleranceRange)->default_val(1e-9);
   predict_cmd->add_option("--max-step", a.max_step, "Adaptive integrator largest step [s]")
       ->check(CLI::PositiveNumber)->default_val(5.0);
   predict_cmd->add_option("--interpolation", a.interpolation, "Open-water curve reading for the X fit")
@@ -341,6 +370,7 @@ int main(int argc, char** argv) {
                           "Reverse spiral over commanded yaw rates FROM,TO,STEP [deg/s, starboard +], e.g. -0.6,0.6,0.05")
       ->delimiter(',')->expected(3);
   predict_cmd->add_flag("--no-reverse-spiral", a.no_reverse_spiral, "Do not run the reverse spiral");
+  predict_cmd->add_flag("--no-pull-out", a.no_pull_out, "Do not run the pull-out tests");
   predict_cmd->add_flag("--json", a.json, "Without -o: print results.json instead of the report");
   predict_cmd->add_flag("-q,--quiet", a.quiet, "Do not list the files written");
 
@@ -356,7 +386,7 @@ int main(int argc, char** argv) {
   imo_cmd->add_option("ship", imo_args.ship_file, "Ship file (TOML, docs/ship-file.md)")->required()->check(CLI::ExistingFile);
   imo_cmd->add_flag("--classic", imo_args.classic, "Use the 1965 integrator (semi-implicit Euler, dt = 1 s)");
   imo_cmd->add_option("--rtol", imo_args.rel_tol, "Adaptive integrator error tolerance")
-      ->check(CLI::Range(1e-14, 1e-2))->default_val(1e-9);
+      ->check(kToleranceRange)->default_val(1e-9);
   imo_cmd->add_option("--max-step", imo_args.max_step, "Adaptive integrator largest step [s]")
       ->check(CLI::PositiveNumber)->default_val(5.0);
   imo_cmd->add_flag("--json", imo_args.json, "Print the results.json \"imo\" section instead of the table");

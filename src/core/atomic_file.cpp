@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <csignal>
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <string>
@@ -48,5 +49,16 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
     throw OutputError("cannot write " + path.string() + ": rename: " + reason);
   }
 }
+
+static_assert(sizeof(sigset_t) <= sizeof(unsigned long long[16]), "DeferredSignals::saved_ too small");
+
+DeferredSignals::DeferredSignals() {
+  sigset_t block;
+  sigemptyset(&block);
+  for (int s : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) sigaddset(&block, s);
+  pthread_sigmask(SIG_BLOCK, &block, reinterpret_cast<sigset_t*>(saved_));
+}
+
+DeferredSignals::~DeferredSignals() { pthread_sigmask(SIG_SETMASK, reinterpret_cast<sigset_t*>(saved_), nullptr); }
 
 }  // namespace shipman

@@ -5,7 +5,18 @@
 namespace shipman {
 
 std::size_t Trajectory::segment(double t) const {
-  auto it = std::upper_bound(samples_.begin(), samples_.end(), t,
+  // Galloping search back from the end (callers mostly ask about recent times: the
+  // spiral's steadiness test looks 10 s back every step), then a binary search in the
+  // bracket: the same index as a binary search over all samples, in O(log distance).
+  const std::size_t n = samples_.size();
+  std::size_t lo = n - 1, hi = n, stride = 1;
+  while (lo > 0 && samples_[lo].t > t) {
+    hi = lo;
+    lo = stride < lo ? lo - stride : 0;
+    stride *= 2;
+  }
+  auto it = std::upper_bound(samples_.begin() + static_cast<std::ptrdiff_t>(lo),
+                             samples_.begin() + static_cast<std::ptrdiff_t>(hi), t,
                              [](double value, const Sample& s) { return value < s.t; });
   std::size_t i = static_cast<std::size_t>(it - samples_.begin());
   if (i == 0) return 0;

@@ -82,6 +82,23 @@ class Diagnostics {
   std::vector<InputProblem> problems_;
 };
 
+/// The largest magnitude of each coefficient in the two published MARINER sets (the 1965
+/// report's, shared/spec/reference/mariner_coefficients.csv, and the Hy-5 set,
+/// mariner_hy5.csv), in units of 1e-5: a yardstick for "far outside published sets".
+constexpr std::pair<Coef, double> kPublishedMagnitude[] = {
+    {Coef::XUDOT, 840}, {Coef::XU, 184}, {Coef::XUU, 110}, {Coef::XUUU, 215}, {Coef::XVV, 899},
+    {Coef::XRR, 18}, {Coef::XDD, 95}, {Coef::XVR, 798}, {Coef::XVD, 93.2}, {Coef::YVDOT, 1546},
+    {Coef::YRDOT, 9}, {Coef::YV, 1160.4}, {Coef::YVVV, 8078.2}, {Coef::YVDD, 4}, {Coef::YR, 499},
+    {Coef::YRVV, 15356}, {Coef::YD, 278}, {Coef::YDDD, 90}, {Coef::YDVV, 1190}, {Coef::YDU, 556},
+    {Coef::Y0, 4}, {Coef::Y0U, 8}, {Coef::NVDOT, 23}, {Coef::NRDOT, 83}, {Coef::NV, 264},
+    {Coef::NVVV, 1636.1}, {Coef::NVDD, 13}, {Coef::NR, 166}, {Coef::NRVV, 5483}, {Coef::ND, 139},
+    {Coef::NDDD, 45}, {Coef::NDVV, 489}, {Coef::NDU, 278}, {Coef::N0, 3}, {Coef::N0U, 6},
+    {Coef::XDDU, 190}, {Coef::XVDU, 93}, {Coef::YVU, 1160}, {Coef::YRU, 499}, {Coef::YDUU, 278},
+    {Coef::Y0UU, 4}, {Coef::NVU, 264}, {Coef::NRU, 166}, {Coef::NDUU, 139}, {Coef::N0UU, 3},
+};
+/// Published sets are compared by magnitude; beyond this factor a value is suspicious.
+constexpr double kPlausibleFactor = 10;
+
 /// Reads the keys of one table, remembering which were asked for, so that `finish`
 /// reports every other key as unknown (with the nearest known key).
 class Section {
@@ -396,6 +413,36 @@ ShipFile parse(const toml::table& root, Diagnostics& d) {
   if (ship.iz_prime) *ship.iz_prime *= scale;
   // [coefficients]
   std::set<Coef> given;
+  // Plausible-but-suspicious coefficients: warnings, not errors (docs/bad-input.md).
+  auto plausibility_warnings = [](Diagnostics& dg, Section& s, const Coefficients& c, const std::set<Coef>& present) {
+    auto in_file = [&](Coef k) { return fmt::format("{}", c[k] * 1e5); };
+    for (const auto& [k, magnitude] : kPublishedMagnitude) {
+      if (!present.count(k)) continue;
+      const double value = std::abs(c[k]) * 1e5;
+      if (value > kPlausibleFactor * magnitude)
+        dg.warn(s.key_line(coefficient_name(k)), s.key(coefficient_name(k)),
+                fmt::format("{}e-5 is more than {:g} times the largest magnitude in the published MARINER sets "
+                            "({:g}e-5); check the scale (model.coefficient_scale) and the units it was typed in",
+                            in_file(k), kPlausibleFactor, magnitude));
+    }
+    // Signs every conventional hull with a stern rudder has, in docs/conventions.md's axes.
+    struct Sign {
+      Coef k;
+      int sign;
+      const char* why;
+    };
+    for (const Sign& g : {Sign{Coef::YV, -1, "sway damping: a drifting hull is pushed back"},
+                          Sign{Coef::NR, -1, "yaw damping: a turning hull is slowed"},
+                          Sign{Coef::YD, 1, "a port rudder angle (+) pushes the stern to starboard (+Y)"},
+                          Sign{Coef::ND, -1, "a port rudder angle (+) turns the bow to port (-N)"},
+                          Sign{Coef::XU, -1, "surge damping: the resistance grows with speed"}}) {
+      if (!present.count(g.k) || c[g.k] == 0 || (c[g.k] > 0) == (g.sign > 0)) continue;
+      dg.warn(s.key_line(coefficient_name(g.k)), s.key(coefficient_name(g.k)),
+              fmt::format("{} {} 0 is unusual ({}); in published sets it is {}; a sign typed wrong makes "
+                          "the prediction nonsense",
+                          coefficient_name(g.k), g.sign < 0 ? ">" : "<", g.why, g.sign < 0 ? "negative" : "positive"));
+    }
+  };
   {
     Section s = section(d, top, root, "coefficients", true);
     const auto names = coefficient_names();
@@ -423,6 +470,7 @@ ShipFile parse(const toml::table& root, Diagnostics& d) {
                 fmt::format("the sway-yaw mass matrix must be positive definite: YVDOT NRDOT - YRDOT NVDOT "
                             "= {:.6g} (in the file's scale squared)",
                             det / (scale * scale)));
+      plausibility_warnings(d, s, c, given);
     }
   }
   // [resistance], [open_water], [power_plant]: the X-coefficient fit.

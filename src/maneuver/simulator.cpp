@@ -34,6 +34,16 @@ void Simulator::record() {
   trajectory_.push(s);
 }
 
+void Simulator::record(const std::array<double, 3>& a, const std::array<double, 3>& p) {
+  Sample s;
+  s.t = t_;
+  s.x = x_;
+  s.rudder = rudder_.angle(t_);
+  s.rudder_rate = rudder_.rate(t_);
+  s.xdot = {a[0], a[1], a[2], p[0], p[1], p[2]};
+  trajectory_.push(s);
+}
+
 std::string Simulator::check_state(const State& x, double t) const {
   auto describe = [&](const State& s, double at) {
     return fmt::format("u = {:.4g} m/s, v = {:.4g} m/s, r = {:.4g} deg/s, heading {:.1f} deg, "
@@ -78,14 +88,23 @@ RunResult Simulator::run_classic(double t_end, const Witness& witness, const Sto
   double g_prev = witness ? witness(t_, x_) : 0.0;
   while (t_ < t_end - 1e-9) {
     const double delta_end = rudder_.angle(t_ + dt);
+    // The sample recorded at t_ holds the accelerations at x_ with the rudder of t_; when
+    // the rudder at the end of the step is the same (it is at rest most of the time),
+    // they are exactly the ones this step needs: the same function of the same inputs.
+    const Sample* last = trajectory_.empty() ? nullptr : &trajectory_.back();
+    const bool reuse = last && last->t == t_ && last->rudder == delta_end;
+    std::array<double, 3> pose;
     const StateVector next = classic_euler_step(x_.vector(), dt, [&](double u, double v, double r) {
+      if (reuse) return std::array<double, 3>{last->xdot[kU], last->xdot[kV], last->xdot[kR]};
       return model_.accelerations(u, v, r, delta_end);
-    });
+    }, &pose);
     if (auto problem = check_state(State::from(next), t_ + dt); !problem.empty())
       return {RunStatus::Diverged, t_ + dt, problem};
     t_ += dt;
     x_ = State::from(next);
-    record();
+    // The sample's rates, as record() would compute them: the accelerations at the new
+    // state with the rudder of the new time (= delta_end), and the step's pose rates.
+    record(model_.accelerations(next[kU], next[kV], next[kR], delta_end), pose);
     if (witness) {
       const double g = witness(t_, x_);
       if (g_prev < 0 && g >= 0) return {RunStatus::EventReached, t_, {}};

@@ -14,9 +14,11 @@
 namespace shipman {
 
 /// One classic step of length dt [s]. `acceleration(u, v, r)` returns (udot, vdot, rdot)
-/// with the rudder already set to its angle at t + dt.
+/// with the rudder already set to its angle at t + dt. When `pose` is given it receives
+/// the pose rates (psidot, x0dot, y0dot) at the new state, which step 4 computes anyway.
 template <class Acceleration>
-StateVector classic_euler_step(const StateVector& x, double dt, const Acceleration& acceleration) {
+StateVector classic_euler_step(const StateVector& x, double dt, const Acceleration& acceleration,
+                               std::array<double, 3>* pose = nullptr) {
   const std::array<double, 3> a = acceleration(x[kU], x[kV], x[kR]);
   StateVector next;
   next[kU] = x[kU] + dt * a[0];
@@ -26,6 +28,7 @@ StateVector classic_euler_step(const StateVector& x, double dt, const Accelerati
   const auto p = pose_rates(next[kU], next[kV], next[kR], next[kPsi]);
   next[kX0] = x[kX0] + dt * p[1];
   next[kY0] = x[kY0] + dt * p[2];
+  if (pose) *pose = p;
   return next;
 }
 

@@ -59,6 +59,8 @@ class Simulator {
 
  private:
   void record();
+  /// record() with the rates already known (the classic step's).
+  void record(const std::array<double, 3>& accelerations, const std::array<double, 3>& pose);
   std::string check_state(const State& x, double t) const;
   RunResult run_classic(double t_end, const Witness& witness, const StopCondition& stop);
   RunResult run_adaptive(double t_end, const Witness& witness, const StopCondition& stop);

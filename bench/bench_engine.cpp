@@ -1,0 +1,125 @@
+// Benchmarks of the engine (issue 6; figures and flop counts in bench/README.md):
+//   (a) one evaluation of the model's right-hand side,
+//   (b) one integrator step, classic Euler and adaptive Dormand-Prince,
+//   (c) the complete 1965 MARINER standard set, classic and adaptive.
+
+#include <benchmark/benchmark.h>
+#include <cstdlib>
+#include <malloc.h>
+
+#include "shipman/integrate/classic_euler.hpp"
+#include "shipman/integrate/dopri5.hpp"
+#include "shipman/io/ship_file.hpp"
+#include "shipman/model/abkowitz.hpp"
+#include "shipman/prediction.hpp"
+
+namespace {
+
+using namespace shipman;
+
+// The allocator setting of the shipman program (apps/shipman/main.cpp): freed trajectory
+// memory stays in the heap. Without it every prediction faults its ~6 MB of samples in
+// afresh (bench/README.md gives both figures).
+const bool kAllocatorTuned = [] {
+  if (std::getenv("SHIPMAN_BENCH_DEFAULT_MALLOC")) return false;
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 512 << 20);
+  return true;
+}();
+
+const ShipFile& mariner_file() {
+  static const ShipFile file = load_ship_file(std::string(SHIPMAN_SOURCE_DIR) + "/data/ships/mariner.toml");
+  return file;
+}
+
+/// The model with the fitted X coefficients, as predict() builds it.
+const AbkowitzModel& mariner_model() {
+  static const AbkowitzModel model =
+      prediction_model(predict(mariner_file().ship, PredictionSpec{}, PredictionOptions{}));
+  return model;
+}
+
+/// A state in a 35 deg turn: every term of the expansion is non-zero.
+StateVector turning_state() {
+  StateVector x{};
+  x[kU] = 5.5;
+  x[kV] = -0.9;
+  x[kR] = -0.012;
+  x[kPsi] = 1.0;
+  return x;
+}
+
+/// The report's standard set: turning parameters 5..40 deg both sides, the 35 deg
+/// history, the 20/20 zig-zag and the full spiral (no 10/10, pull-outs, reverse spiral
+/// or IMO: those came after 1965).
+PredictionSpec standard_1965_only() {
+  PredictionSpec spec = standard_1965_spec();
+  spec.zigzags.resize(1);
+  spec.pull_out_rudders.clear();
+  spec.reverse_spiral.reset();
+  spec.imo = false;
+  return spec;
+}
+
+void BM_ModelRates(benchmark::State& state) {
+  const AbkowitzModel& model = mariner_model();
+  StateVector x = turning_state();
+  const double delta = 0.6;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(x);
+    StateVector dx = model.rates(x, delta);
+    benchmark::DoNotOptimize(dx);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_ModelRates);
+
+void BM_ClassicEulerStep(benchmark::State& state) {
+  const AbkowitzModel& model = mariner_model();
+  StateVector x = turning_state();
+  const double delta = 0.6;
+  const auto acceleration = [&](double u, double v, double r) { return model.accelerations(u, v, r, delta); };
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(x);
+    StateVector next = classic_euler_step(x, 1.0, acceleration);
+    benchmark::DoNotOptimize(next);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_ClassicEulerStep);
+
+void BM_Dopri5Step(benchmark::State& state) {
+  // Steps of a steady 35 deg turn at the default tolerance (1e-9) and largest step (5 s):
+  // each accepted step costs six RHS evaluations (FSAL) plus the error control.
+  const AbkowitzModel& model = mariner_model();
+  const DenseDopri5::System f = [&](const StateVector& x, StateVector& dxdt, double) { dxdt = model.rates(x, 0.6); };
+  DenseDopri5 stepper(1e-9, 1e-9, 5.0);
+  stepper.initialize(turning_state(), 0.0, 0.1);
+  std::int64_t steps = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(stepper.do_step(f));
+    if (++steps % 100000 == 0) {
+      state.PauseTiming();
+      stepper.initialize(turning_state(), 0.0, 0.1);
+      state.ResumeTiming();
+    }
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_Dopri5Step);
+
+void BM_StandardSet(benchmark::State& state, bool classic) {
+  const ShipData& ship = mariner_file().ship;
+  const PredictionSpec spec = standard_1965_only();
+  const PredictionOptions options = classic ? classic_1965_options() : PredictionOptions{};
+  for (auto _ : state) {
+    Prediction p = predict(ship, spec, options);
+    benchmark::DoNotOptimize(p);
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.SetLabel(kAllocatorTuned ? "heap kept" : "default malloc");
+}
+BENCHMARK_CAPTURE(BM_StandardSet, classic, true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_StandardSet, adaptive, false)->Unit(benchmark::kMillisecond);
+
+}  // namespace

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Builds the benchmarks (Release, build-bench/) and runs them, then times the whole
+# `shipman predict` process on the 1965 standard set. Usage: bench/run.sh [benchmark args]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+BUILD_DIR=${BUILD_DIR:-build-bench}
+cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSHIPMAN_BUILD_BENCHMARKS=ON >/dev/null
+cmake --build "$BUILD_DIR" --parallel >/dev/null
+"$BUILD_DIR/bench/shipman_bench" "$@"
+
+# The whole process: load, fit, the report's maneuvers, report.txt, results.json, CSVs.
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+run() { "$BUILD_DIR/shipman" predict data/ships/mariner.toml --classic --no-imo --no-pull-out \
+          --no-reverse-spiral --zigzag 20/20 -q -o "$out" "$@"; }
+run  # warm the page cache
+python3 - "$BUILD_DIR/shipman" "$out" <<'PY'
+import subprocess, sys, time
+exe, out = sys.argv[1], sys.argv[2]
+cmd = [exe, "predict", "data/ships/mariner.toml", "--classic", "--no-imo", "--no-pull-out",
+       "--no-reverse-spiral", "--zigzag", "20/20", "-q", "-o", out]
+times = []
+for _ in range(20):
+    t0 = time.perf_counter()
+    subprocess.run(cmd, check=True)
+    times.append(time.perf_counter() - t0)
+times.sort()
+print(f"shipman predict --classic (1965 standard set, all report files), whole process: "
+      f"median {1e3 * times[len(times) // 2]:.1f} ms, best {1e3 * times[0]:.1f} ms over 20 runs")
+PY

@@ -1,0 +1,7 @@
+# libFuzzer targets (configure with -DSHIPMAN_FUZZ=ON -DSHIPMAN_SANITIZE=ON
+# -DCMAKE_CXX_COMPILER=clang++; fuzz/run.sh does it all).
+foreach(target fuzz_ship_file)
+  add_executable(${target} ${target}.cpp)
+  target_link_libraries(${target} PRIVATE shipman::shipman shipman_warnings)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+endforeach()

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# An interrupted run leaves the previous outputs intact and no temporary file.
+# Usage: sigint.sh SHIPMAN SHIP_FILE
+set -euo pipefail
+exe=$1 ship=$2
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+"$exe" predict "$ship" --no-imo --no-spiral --no-reverse-spiral --no-pull-out -q -o "$dir"
+before=$(cd "$dir" && ls -A | sort && cat report.txt results.json | md5sum)
+
+# A long run (tiny steps) with other outputs, interrupted while it computes. Job control
+# on, or bash starts the background job with SIGINT ignored.
+set -m
+"$exe" predict "$ship" --max-step 0.01 --no-spiral --no-reverse-spiral -q -o "$dir" &
+pid=$!
+sleep 1
+kill -INT "$pid"
+status=0
+wait "$pid" || status=$?
+if [ "$status" -ne 130 ]; then
+  echo "FAIL: expected the run to be ended by SIGINT (exit 130), found exit $status (too short a run?)"
+  exit 1
+fi
+after=$(cd "$dir" && ls -A | sort && cat report.txt results.json | md5sum)
+if [ "$before" != "$after" ]; then
+  echo "FAIL: the outputs changed or a temporary file was left:"
+  ls -A "$dir"
+  exit 1
+fi
+echo "OK: interrupted run (exit $status) left the previous outputs intact"
