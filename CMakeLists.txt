@@ -58,6 +58,8 @@ add_library(shipman
   src/io/results_json.cpp
   src/io/history_csv.cpp
   src/report/text_report.cpp
+  src/report/plots.cpp
+  src/report/html_report.cpp
   src/prediction.cpp
   src/imo_runs.cpp
   src/analysis/imo.cpp

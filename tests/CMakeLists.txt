@@ -96,3 +96,5 @@ endforeach()
 add_test(NAME cli.sigint_keeps_outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/sigint.sh ${SHIPMAN_EXE} ${MARINER})
 add_test(NAME cli.outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/outputs.sh ${SHIPMAN_EXE} ${MARINER} ${BAD}/divergent.toml)
 
+# Plots and HTML report (issue 3)
+add_subdirectory(report)

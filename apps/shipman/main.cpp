@@ -18,6 +18,7 @@
 #include "shipman/io/results_json.hpp"
 #include "shipman/io/ship_file.hpp"
 #include "shipman/prediction.hpp"
+#include "shipman/report/html_report.hpp"
 #include "shipman/report/text_report.hpp"
 
 namespace {
@@ -249,15 +250,28 @@ int run_predict(const PredictArgs& a) {
     if (p.spiral) add("spiral.csv", history_csv(p.spiral->run.trajectory));
     for (const auto& r : p.pull_outs) add(fmt::format("pull_out_{}.csv", angle_tag(r.run.rudder)), history_csv(r.run.trajectory));
     if (p.reverse_spiral) add("reverse_spiral.csv", history_csv(p.reverse_spiral->trajectory));
+    std::vector<fs::path> drawn;
     {
       // An interrupt while writing takes effect after the last rename: DIR holds either
       // the previous outputs or this run's, never a mix.
       const DeferredSignals defer;
       for (const auto& [path, content] : files) write_file_atomically(path, content);
+      // The plots and report.html come after the text outputs: a plotting failure (a
+      // PLplot driver missing, say) leaves those written and complete (docs/plots.md).
+      try {
+        write_plots_and_html_report(p, dir, drawn);
+      } catch (const OutputError& e) {
+        throw OutputError(fmt::format("{}\n(report.txt, results.json and the CSV histories were written to {}; "
+                                      "report.html and the plots were not all written)",
+                                      e.what(), dir.string()));
+      }
     }
     if (!a.quiet) {
-      std::cerr << fmt::format("shipman: wrote {} files to {}/:", files.size(), dir.string());
+      std::cerr << fmt::format("shipman: wrote {} files to {}/:", files.size() + drawn.size(), dir.string());
       for (const auto& f : files) std::cerr << " " << f.first.filename().string();
+      std::cerr << " report.html; plots (.svg .png .pdf):";
+      for (const auto& f : drawn)
+        if (f.extension() == ".svg") std::cerr << " " << f.stem().string();
       std::cerr << "\n";
     }
   }
@@ -330,11 +344,13 @@ int main(int argc, char** argv) {
   auto* predict_cmd = app.add_subcommand("predict", "Predict the standard maneuvers of a ship and print the report");
   predict_cmd->footer(
       "Without -o the text report goes to standard output. With -o DIR, DIR receives report.txt,\n"
-      "results.json (docs/results.md) and CSV time histories. The maneuvers come from the ship\n"
-      "file's [maneuvers] section (or the 1965 standard set); options below replace them.\n"
+      "results.json (docs/results.md), CSV time histories, the plots as SVG, PNG and PDF, and\n"
+      "report.html: all of it on one page, plots inlined (docs/plots.md). The maneuvers come\n"
+      "from the ship file's [maneuvers] section (or the 1965 standard set); options below replace them.\n"
       "Exit codes: 0 ok, 1 bad input, 2 bad usage, 3 cannot write output, 4 a maneuver failed.");
   predict_cmd->add_option("ship", a.ship_file, "Ship file (TOML, docs/ship-file.md)")->required()->check(CLI::ExistingFile);
-  predict_cmd->add_option("-o,--output", a.output_dir, "Directory for report.txt, results.json and CSV histories");
+  predict_cmd->add_option("-o,--output", a.output_dir,
+                          "Directory for report.txt, results.json, CSV histories, plots and report.html");
   predict_cmd->add_flag("--classic", a.classic,
                         "Reproduce the 1965 program: semi-implicit Euler with dt = 1 s, events at the step "
                         "reached, rudder starting at the neutral angle rounded to 0.1 deg");

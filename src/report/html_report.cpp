@@ -1,0 +1,638 @@
+#include "shipman/report/html_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <fstream>
+#include <sstream>
+
+#include "shipman/core/atomic_file.hpp"
+#include "shipman/core/errors.hpp"
+#include "shipman/core/units.hpp"
+
+namespace shipman {
+namespace fs = std::filesystem;
+using units::deg;
+
+namespace {
+
+std::string esc(std::string_view s) {
+  std::string out;
+  out.reserve(s.size());
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string base64(std::string_view bytes) {
+  static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  std::size_t i = 0;
+  for (; i + 2 < bytes.size(); i += 3) {
+    const unsigned v = (static_cast<unsigned char>(bytes[i]) << 16) | (static_cast<unsigned char>(bytes[i + 1]) << 8) |
+                       static_cast<unsigned char>(bytes[i + 2]);
+    out += table[(v >> 18) & 63];
+    out += table[(v >> 12) & 63];
+    out += table[(v >> 6) & 63];
+    out += table[v & 63];
+  }
+  if (i + 1 == bytes.size()) {
+    const unsigned v = static_cast<unsigned char>(bytes[i]) << 16;
+    out += table[(v >> 18) & 63];
+    out += table[(v >> 12) & 63];
+    out += "==";
+  } else if (i + 2 == bytes.size()) {
+    const unsigned v = (static_cast<unsigned char>(bytes[i]) << 16) | (static_cast<unsigned char>(bytes[i + 1]) << 8);
+    out += table[(v >> 18) & 63];
+    out += table[(v >> 12) & 63];
+    out += table[(v >> 6) & 63];
+    out += '=';
+  }
+  return out;
+}
+
+/// Units of the page: the ship file's report_units, as the text report (docs/report.md).
+struct Units {
+  bool imperial;
+  double length;
+  const char* length_name;
+  double force;
+  const char* force_name;
+  double torque;
+  const char* torque_name;
+  double power;
+  const char* power_name;
+  explicit Units(bool imp)
+      : imperial(imp),
+        length(imp ? units::kFoot : 1.0),
+        length_name(imp ? "ft" : "m"),
+        force(imp ? units::kPoundForce : 1e3),
+        force_name(imp ? "lbf" : "kN"),
+        torque(imp ? units::kPoundForce * units::kFoot : 1e3),
+        torque_name(imp ? "lbf·ft" : "kN·m"),
+        power(imp ? units::kHorsepower : 1e3),
+        power_name(imp ? "hp" : "kW") {}
+};
+
+/// "−" for a missing value, else the formatted number (minus sign as U+2212).
+std::string num(const std::optional<double>& v, int decimals) {
+  if (!v || !std::isfinite(*v)) return "–";
+  std::string s = fmt::format("{:.{}f}", *v, decimals);
+  if (s == "-0" || s.find_first_not_of("-0.") == std::string::npos) s.erase(0, s[0] == '-' ? 1 : 0);
+  if (!s.empty() && s[0] == '-') s = "−" + s.substr(1);
+  return s;
+}
+std::string num(double v, int decimals) { return num(std::optional<double>(v), decimals); }
+std::optional<double> scaled(const std::optional<double>& v, double unit) {
+  if (!v) return std::nullopt;
+  return *v / unit;
+}
+
+class Page {
+ public:
+  void raw(std::string_view s) { out_ += s; }
+  void line(std::string_view s) {
+    out_ += s;
+    out_ += '\n';
+  }
+  /// A table: `head` cells are HTML (units in <span class=u>); rows' cells are text.
+  void table(const std::vector<std::string>& head, const std::vector<std::vector<std::string>>& rows,
+             const std::string& cls = "", const std::string& caption = "") {
+    line("<div class=\"block\">");
+    if (!caption.empty()) line("<h3>" + esc(caption) + "</h3>");
+    line(cls.empty() ? "<table>" : "<table class=\"" + cls + "\">");
+    raw("<thead><tr>");
+    for (const auto& h : head) raw("<th>" + h + "</th>");
+    line("</tr></thead>");
+    line("<tbody>");
+    for (const auto& r : rows) {
+      raw("<tr>");
+      for (const auto& c : r) raw("<td>" + esc(c) + "</td>");
+      line("</tr>");
+    }
+    line("</tbody></table></div>");
+  }
+  void begin_row() { line("<div class=\"row\">"); }
+  void end_row() { line("</div>"); }
+  std::string str() const { return out_; }
+
+ private:
+  std::string out_;
+};
+
+/// "advance<br><span class=u>ft</span>"
+std::string th(const std::string& name, const std::string& unit = "") {
+  return esc(name) + (unit.empty() ? "" : "<br><span class=\"u\">" + esc(unit) + "</span>");
+}
+
+/// As results.json's run.status (docs/results.md section 4): a zig-zag, spiral or
+/// pull-out that ran its whole time completed; a turn that did so hit its time limit.
+std::string status_text(const RunResult& r, bool time_limit_completes = false) {
+  if (r.status == RunStatus::Diverged) return "FAILED";
+  if (r.status == RunStatus::TimeLimit && !time_limit_completes) return "time limit";
+  return "completed";
+}
+
+std::string plant_text(const PowerPlant& plant) {
+  if (plant.constant_rpm) return "constant propeller revolutions during the maneuver";
+  const char* kind = plant.torque_exponent == -1 ? "turbine: " : plant.torque_exponent == 0 ? "diesel: " : "";
+  return fmt::format("{}propeller torque proportional to revolutions to the power {:g} during the maneuver", kind,
+                     plant.torque_exponent);
+}
+
+void figures(Page& page, const std::vector<HtmlPlot>& plots, const std::string& group,
+             std::vector<bool>& placed) {
+  bool any = false;
+  for (std::size_t i = 0; i < plots.size(); ++i) {
+    const HtmlPlot& pl = plots[i];
+    if (placed[i] || (!group.empty() && pl.group != group)) continue;
+    placed[i] = true;
+    if (!any) page.line("<div class=\"figures\">");
+    any = true;
+    page.raw("<figure id=\"fig-" + esc(pl.name) + "\">");
+    if (!pl.png.empty())
+      page.raw(fmt::format("<img src=\"data:image/png;base64,{}\" alt=\"{}\"{}>", base64(pl.png), esc(pl.title),
+                           pl.width > 0 ? fmt::format(" width=\"{}\" height=\"{}\"", pl.width, pl.height) : ""));
+    page.raw("<figcaption>" + esc(pl.title));
+    if (!pl.files.empty()) {
+      page.raw(" <span class=\"files\">");
+      for (std::size_t k = 0; k < pl.files.size(); ++k) {
+        const std::string ext = fs::path(pl.files[k]).extension().string();
+        page.raw(fmt::format("{}<a href=\"{}\">{}</a>", k ? " · " : "", esc(pl.files[k]),
+                             esc(ext.empty() ? pl.files[k] : ext.substr(1))));
+      }
+      page.raw("</span>");
+    }
+    page.line("</figcaption></figure>");
+  }
+  if (any) page.line("</div>");
+}
+
+/// History rows every `interval` seconds, as the text report's pages 5-8.
+void history(Page& page, const std::string& summary, const Trajectory& tr, double interval, const Units& u,
+             double t_end) {
+  if (tr.empty()) return;
+  std::vector<std::vector<std::string>> rows;
+  for (double t = 0; t <= std::min(t_end, tr.back().t) + 1e-9; t += interval) {
+    const State x = tr.at(t);
+    rows.push_back({num(t, 1), num(deg(tr.rudder_at(t)), 1), num(x.x0 / u.length, 1), num(x.y0 / u.length, 1),
+                    num(x.speed() / units::kKnot, 2), num(deg(x.psi), 1), num(deg(x.r), 3), num(deg(x.drift()), 1)});
+  }
+  page.line("<details><summary>" + esc(summary) + "</summary>");
+  page.table({th("time", "s"), th("rudder angle", "deg"), th("advance", u.length_name), th("transfer", u.length_name),
+              th("speed", "kn"), th("heading", "deg"), th("yaw rate", "deg/s"), th("drift angle", "deg")},
+             rows, "history");
+  page.line("</details>");
+}
+
+const char* kStyle = R"(
+:root { color-scheme: light; }
+body { font: 15px/1.45 "DejaVu Sans", "Liberation Sans", Arial, sans-serif; color: #1b1b1b; background: #fff;
+       margin: 0 auto; padding: 1.2em 2em 3em; max-width: 1500px; }
+h1 { font-size: 1.6em; margin: 0.2em 0; }
+h2 { font-size: 1.3em; margin: 1.8em 0 0.5em; padding-bottom: 0.2em; border-bottom: 2px solid #444; }
+h3 { font-size: 1.05em; margin: 1.2em 0 0.4em; }
+.meta { color: #444; margin: 0.1em 0; }
+nav ol { columns: 3; padding-left: 1.4em; }
+table { border-collapse: collapse; margin: 0.4em 0 1em; font-variant-numeric: tabular-nums; }
+.row { display: flex; flex-wrap: wrap; gap: 0 2.5em; align-items: flex-start; }
+.block { max-width: 100%; overflow-x: auto; }
+th, td { border: 1px solid #bbb; padding: 0.25em 0.6em; }
+th { background: #ececec; font-weight: 600; vertical-align: bottom; }
+td { text-align: right; }
+td:first-child { text-align: left; }
+.u { font-weight: normal; color: #555; font-size: 0.88em; }
+table.kv td:nth-child(2) { text-align: right; }
+table.kv td:nth-child(3) { text-align: left; color: #555; }
+table.coef td:nth-child(odd) { text-align: left; }
+table.imo td { white-space: nowrap; }
+table.imo td:first-child, table.imo td.note { white-space: normal; text-align: left; }
+table.imo td.note { min-width: 16em; }
+table.history { font-size: 0.88em; }
+.pass { color: #0a6b2a; font-weight: 600; }
+.fail { color: #a11; font-weight: 600; }
+.na { color: #666; font-style: italic; }
+.note { color: #444; font-size: 0.92em; }
+.warning { color: #8a4b00; }
+.figures { display: grid; grid-template-columns: minmax(0, 1100px); gap: 1.2em; margin: 0.8em 0; }
+figure { margin: 0; border: 1px solid #ddd; padding: 0.4em; background: #fff; }
+figure img { width: 100%; height: auto; display: block; }
+figcaption { font-size: 0.9em; color: #333; padding: 0.3em 0.2em 0; }
+.files a { color: #444; }
+details { margin: 0.3em 0 1em; }
+summary { cursor: pointer; color: #333; }
+footer { margin-top: 3em; color: #555; font-size: 0.9em; }
+)";
+
+}  // namespace
+
+std::string html_report(const Prediction& p, const std::vector<HtmlPlot>& plots) {
+  const Units u(p.ship.display.imperial);
+  const auto& pp = p.ship.particulars;
+  const double L = pp.length_between_perpendiculars;
+  const bool classic = p.options.integrator.kind == IntegratorKind::Classic;
+  std::vector<bool> placed(plots.size(), false);
+  Page page;
+  std::vector<std::pair<std::string, std::string>> contents;  // id, heading
+  contents.emplace_back("ship", "Ship data");
+  if (p.xfit) contents.emplace_back("xfit", "X coefficients from resistance and propeller data");
+  contents.emplace_back("coefficients", "Coefficients and stability");
+  if (!p.turning_parameters.empty() || !p.turning_circles.empty()) contents.emplace_back("turning", "Turning circles");
+  if (!p.zigzags.empty()) contents.emplace_back("zigzag", "Zig-zag maneuvers");
+  if (p.spiral || p.reverse_spiral) contents.emplace_back("spiral", "Spiral");
+  if (!p.pull_outs.empty()) contents.emplace_back("pull_out", "Pull-out tests");
+  if (p.imo) contents.emplace_back("imo", "IMO manoeuvrability criteria");
+  contents.emplace_back("warnings", "Warnings");
+
+  page.line("<!DOCTYPE html>");
+  page.line("<html lang=\"en\"><head><meta charset=\"utf-8\">");
+  page.line("<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">");
+  page.line("<meta name=\"generator\" content=\"shipman\">");
+  page.line("<title>" + esc(p.ship.title) + " — maneuvering prediction</title>");
+  page.line(std::string("<style>") + kStyle + "</style>");
+  page.line("</head><body>");
+  page.line("<header><h1>" + esc(p.ship.title) + "</h1>");
+  if (!p.ship.identification.empty()) page.line("<p class=\"meta\">" + esc(p.ship.identification) + "</p>");
+  page.line("<p class=\"meta\">Prediction of the standard maneuvers by shipman (the successor of DTMB program XPMC, "
+            "Report 2130, 1965). " +
+            esc(classic ? fmt::format("Integration: classic 1965 semi-implicit Euler, step {:g} s.",
+                                      p.options.integrator.classic_step)
+                        : fmt::format("Integration: adaptive Dormand–Prince 5(4), tolerance {:.0e}.",
+                                      p.options.integrator.rel_tol)) +
+            " Rudder angles + to port; heading, yaw rate and transfer + to starboard.</p>");
+  page.line("</header>");
+  page.line("<nav><h2 id=\"contents\">Contents</h2><ol>");
+  for (const auto& [id, name] : contents) page.line("<li><a href=\"#" + id + "\">" + esc(name) + "</a></li>");
+  page.line("</ol></nav>");
+
+  // Ship data (page 1).
+  {
+    page.line("<section id=\"ship\"><h2>Ship data</h2>");
+    std::vector<std::vector<std::string>> rows;
+    auto item = [&](const std::string& name, const std::optional<double>& v, double scale, const std::string& unit,
+                    int decimals) { rows.push_back({name, num(scaled(v, scale), decimals), unit}); };
+    item("length between perpendiculars L", L, u.length, u.length_name, 2);
+    item("length on waterline", pp.length_waterline, u.length, u.length_name, 2);
+    item("beam (moulded)", pp.beam, u.length, u.length_name, 2);
+    item("draft at F.P.", pp.draft_forward, u.length, u.length_name, 2);
+    item("draft at A.P.", pp.draft_aft, u.length, u.length_name, 2);
+    item("L.C.G. from the origin (+ forward)", pp.lcg, u.length, u.length_name, 2);
+    item("radius of gyration", pp.radius_of_gyration, u.length, u.length_name, 2);
+    item("displacement", pp.displacement, u.imperial ? units::kLongTon : 1000.0, u.imperial ? "long tons" : "t", 0);
+    item("number of propellers", static_cast<double>(pp.propeller_count), 1.0, "", 0);
+    item("propeller diameter", pp.propeller_diameter, u.length, u.length_name, 2);
+    item("pitch ratio at 0.7 R", pp.pitch_ratio, 1.0, "", 3);
+    item("projected area / disc area", pp.area_ratio, 1.0, "", 3);
+    item("revolutions at the approach speed (computed)",
+         p.xfit ? std::optional<double>(p.xfit->n0 * 60) : std::nullopt, 1.0, "rpm", 1);
+    item("approach speed u₀", p.ship.approach_speed, units::kKnot, "kn", 2);
+    item("rudder rate", p.ship.steering.rate, units::kDegree, "deg/s", 2);
+    item("time lag of the rudder system", p.ship.steering.time_lag, 1.0, "s", 2);
+    item("maximum rudder angle", p.ship.steering.max_angle, units::kDegree, "deg", 1);
+    page.table({th("quantity"), th("value"), th("unit")}, rows, "kv");
+    page.line("<p class=\"note\">Non-dimensionalised by " +
+              std::string(p.ship.scaling == SpeedScaling::ForwardSpeed ? "the forward speed u (as in 1965)"
+                                                                       : "the total speed V = √(u² + v²)") +
+              ".</p>");
+    page.line("</section>");
+  }
+
+  // X fit (page 2).
+  if (p.xfit && p.ship.propulsion) {
+    const XFitResult& x = *p.xfit;
+    const PropulsionData& prop = *p.ship.propulsion;
+    page.line("<section id=\"xfit\"><h2>X coefficients from resistance and propeller data</h2>");
+    page.line("<p>X = T(1 − t) − R = XU·Δu′ + XUU·Δu′² + XUUU·Δu′³ (non-dimensional), Δu′ = (u − u₀)/u. " +
+              esc(fmt::format("Approach speed u₀ = {:.2f} kn, wake fraction w = {:.3f}, thrust deduction t = {:.3f}; ",
+                              p.ship.approach_speed / units::kKnot, prop.wake_fraction, prop.thrust_deduction)) +
+              esc(plant_text(prop.plant)) + "; open-water curves read by " + esc(interpolation_name(x.interpolation)) +
+              ".</p>");
+    std::vector<std::vector<std::string>> ow;
+    for (std::size_t i = 0; i < prop.open_water.J.size(); ++i)
+      ow.push_back({num(prop.open_water.J[i], 3), num(prop.open_water.KT[i], 4), num(prop.open_water.KQ[i], 5)});
+    page.begin_row();
+    page.table({th("J"), th("KT"), th("KQ")}, ow, "", "Open-water curves");
+    std::vector<std::vector<std::string>> rows;
+    for (const XFitRow& r : x.rows)
+      rows.push_back({num(r.speed / units::kKnot, 1), num(r.effective_power / u.power, 0),
+                      num(r.resistance / u.force, u.imperial ? 0 : 1), num(r.thrust / u.force, u.imperial ? 0 : 1),
+                      num(r.torque / u.torque, u.imperial ? 0 : 1), num(r.revolutions * 60, 1),
+                      num(r.x_force / u.force, u.imperial ? 0 : 1), num(r.du, 3), num(r.x_prime * 1e5, 2),
+                      num(r.x_prime_faired * 1e5, 2)});
+    page.table({th("speed", "kn"), th("EHP", u.power_name), th("resistance", u.force_name),
+                th("thrust", u.force_name), th("torque", u.torque_name), th("revolutions", "rpm"),
+                th("X force", u.force_name), th("Δu′", "–"), th("X′", "×10⁻⁵"), th("X′ faired", "×10⁻⁵")},
+               rows, "", "Operating points at the EHP speeds");
+    page.table({th("coefficient"), th("value", "×10⁻⁵")},
+               {{"XU", num(x.XU * 1e5, 1)}, {"XUU", num(x.XUU * 1e5, 1)}, {"XUUU", num(x.XUUU * 1e5, 1)},
+                {"X0", num(x.X0 * 1e5, 3)}},
+               "kv", "Fitted coefficients (non-dimensional)");
+    page.end_row();
+    page.line("</section>");
+  }
+
+  // Coefficients and stability (page 3).
+  {
+    page.line("<section id=\"coefficients\"><h2>Coefficients and stability</h2>");
+    std::vector<Coef> eq[3];
+    for (std::size_t i = 0; i < kCoefficientCount; ++i) {
+      const Coef c = static_cast<Coef>(i);
+      const char e = coefficient_equation(c);
+      eq[e == 'X' ? 0 : e == 'Y' ? 1 : 2].push_back(c);
+    }
+    const std::size_t n = std::max({eq[0].size(), eq[1].size(), eq[2].size()});
+    std::vector<std::vector<std::string>> rows;
+    for (std::size_t r = 0; r < n; ++r) {
+      std::vector<std::string> row;
+      for (const auto& column : eq) {
+        row.push_back(r < column.size() ? std::string(coefficient_name(column[r])) : "");
+        row.push_back(r < column.size() ? num(p.coefficients[column[r]] * 1e5, 1) : "");
+      }
+      rows.push_back(row);
+    }
+    page.begin_row();
+    page.table({th("X equation"), th("value", "×10⁻⁵"), th("Y equation"), th("value", "×10⁻⁵"), th("N equation"),
+                th("value", "×10⁻⁵")},
+               rows, "coef", "Non-dimensional coefficients as used (fitted X coefficients in place)");
+    const Stability& s = p.stability;
+    std::vector<std::vector<std::string>> st;
+    if (s.complex_roots) {
+      st.push_back({"σ₁", fmt::format("{:.4e} + {:.4e} i", s.sigma1, s.sigma_imag), "non-dim."});
+      st.push_back({"σ₂", fmt::format("{:.4e} − {:.4e} i", s.sigma2, s.sigma_imag), "non-dim."});
+    } else {
+      st.push_back({"σ₁", fmt::format("{:.4e}", s.sigma1), "non-dim."});
+      st.push_back({"σ₂", fmt::format("{:.4e}", s.sigma2), "non-dim."});
+    }
+    st.push_back({"σ₃", fmt::format("{:.4e}", s.sigma3), "non-dim."});
+    st.push_back({"stability criterion C = YV·NR − NV·YR",
+                  fmt::format("{:.4e} ({})", s.C, s.C > 0 ? "stable" : "unstable"), "non-dim."});
+    st.push_back({"slope of the r–δ curve at δ = 0", num(s.r_delta_slope, 4), "(deg/s)/deg"});
+    st.push_back({"neutral rudder angle", num(deg(s.neutral_rudder), 2), "deg"});
+    st.push_back({"initial rudder angle of all maneuvers", num(deg(p.initial_rudder), 2), "deg"});
+    page.table({th("stability"), th("value"), th("unit")}, st, "kv", "Stability roots (time in L/u₀)");
+    page.end_row();
+    page.line("</section>");
+  }
+
+  // Turning (pages 4-6).
+  if (!p.turning_parameters.empty() || !p.turning_circles.empty()) {
+    page.line("<section id=\"turning\"><h2>Turning circles</h2>");
+    if (!p.turning_parameters.empty()) {
+      std::vector<std::vector<std::string>> rows;
+      for (const TurningResult& t : p.turning_parameters) {
+        const TurningParameters& q = t.parameters;
+        rows.push_back({num(deg(q.rudder), 1), num(scaled(q.advance_90, u.length), 0),
+                        num(scaled(q.transfer_90, u.length), 0), num(scaled(q.max_advance, u.length), 0),
+                        num(scaled(q.tactical_diameter, u.length), 0), num(q.time_90, 1), num(q.time_180, 1),
+                        num(scaled(q.max_transfer, u.length), 0), num(scaled(q.steady_radius, u.length), 0),
+                        num(q.steady_drift ? std::optional<double>(deg(*q.steady_drift)) : std::nullopt, 1),
+                        num(scaled(q.steady_speed, units::kKnot), 2), status_text(t.run.result)});
+      }
+      page.table({th("rudder angle", "deg"), th("advance (90°)", u.length_name), th("transfer (90°)", u.length_name),
+                  th("max. advance", u.length_name), th("tactical diameter", u.length_name), th("time to 90°", "s"),
+                  th("time to 180°", "s"), th("max. transfer", u.length_name), th("steady radius", u.length_name),
+                  th("steady drift", "deg"), th("final speed", "kn"), th("run")},
+                 rows, "", "Turning-circle parameters (rudder + to port; a port turn has negative transfer)");
+    }
+    figures(page, plots, "turning", placed);
+    for (const TurningResult& t : p.turning_circles) {
+      if (t.run.trajectory.empty()) continue;
+      history(page, fmt::format("History of the {:.1f}° rudder turn, every {:g} s", deg(t.run.command),
+                                p.spec.history_interval),
+              t.run.trajectory, p.spec.history_interval, u, t.run.trajectory.back().t);
+      if (!t.run.result.ok()) page.line("<p class=\"fail\">Maneuver failed: " + esc(t.run.result.message) + "</p>");
+    }
+    page.line("</section>");
+  }
+
+  // Zig-zags (pages 7-8).
+  if (!p.zigzags.empty()) {
+    page.line("<section id=\"zigzag\"><h2>Zig-zag maneuvers</h2>");
+    std::vector<std::vector<std::string>> rows;
+    auto list = [](const std::vector<double>& v, double scale, int decimals) {
+      std::string s;
+      for (double x : v) s += (s.empty() ? "" : ", ") + num(x / scale, decimals);
+      return s.empty() ? std::string("–") : s;
+    };
+    for (const ZigzagResult& z : p.zigzags) {
+      rows.push_back({fmt::format("{:g}°/{:g}°", std::round(deg(z.run.spec.rudder) * 10) / 10,
+                                  std::round(deg(z.run.spec.heading) * 10) / 10),
+                      z.run.spec.first_side < 0 ? "starboard" : "port", list(z.measures.overshoots, units::kDegree, 1),
+                      z.measures.reach_times.empty() ? "–" : num(z.measures.reach_times.front(), 1),
+                      num(z.measures.period, 1), list(z.run.execute_times, 1.0, 1), status_text(z.run.result, true)});
+    }
+    page.table({th("zig-zag δ/ψ"), th("first rudder to"), th("overshoot angles", "deg"), th("time to 1st execute", "s"),
+                th("period", "s"), th("execute times", "s"), th("run")},
+               rows, "", "Zig-zag measures (overshoot: heading beyond ±ψ after each reversal)");
+    figures(page, plots, "zigzag", placed);
+    for (const ZigzagResult& z : p.zigzags) {
+      if (z.run.trajectory.empty()) continue;
+      history(page, fmt::format("History of the {:g}°/{:g}° zig-zag, first rudder to {}, every {:g} s",
+                                std::round(deg(z.run.spec.rudder) * 10) / 10,
+                                std::round(deg(z.run.spec.heading) * 10) / 10,
+                                z.run.spec.first_side < 0 ? "starboard" : "port", p.spec.history_interval),
+              z.run.trajectory, p.spec.history_interval, u, z.run.spec.duration);
+      if (!z.run.result.ok()) page.line("<p class=\"fail\">Maneuver failed: " + esc(z.run.result.message) + "</p>");
+    }
+    page.line("</section>");
+  }
+
+  // Spiral (pages 9-10) and reverse spiral.
+  if (p.spiral || p.reverse_spiral) {
+    page.line("<section id=\"spiral\"><h2>Spiral</h2>");
+    figures(page, plots, "spiral", placed);  // before the long tables
+    if (p.spiral) {
+      std::vector<std::vector<std::string>> rows;
+      for (const SpiralPoint& s : p.spiral->points)
+        rows.push_back({num(deg(s.rudder), 1), num(deg(s.steady_yaw_rate), 3),
+                        num(s.speed > 0 ? L * s.steady_yaw_rate / s.speed : 0.0, 3), num(s.time_to_steady, 0),
+                        num(s.speed / units::kKnot, 2), num(deg(s.drift), 1), num(scaled(s.radius, u.length), 0),
+                        s.steady ? "steady" : "not steady"});
+      page.table({th("rudder angle", "deg"), th("steady yaw rate", "deg/s"), th("L/R", "–"),
+                  th("time to steady state", "s"), th("speed", "kn"), th("drift angle", "deg"),
+                  th("turning radius", u.length_name), th("state")},
+                 rows, "", "Spiral steps in the order executed");
+      if (!p.spiral->run.result.ok())
+        page.line("<p class=\"fail\">Maneuver failed: " + esc(p.spiral->run.result.message) + "</p>");
+    }
+    if (p.reverse_spiral) {
+      page.line("<h3 id=\"reverse_spiral\">Reverse spiral (Bech)</h3>");
+      page.line("<p class=\"note\">An autopilot holds each commanded yaw rate; the mean rudder angle it needs is "
+                "recorded. Its points are the diamonds on the spiral plots.</p>");
+      std::vector<std::vector<std::string>> rows;
+      for (const ReversePoint& r : p.reverse_spiral->points)
+        rows.push_back({num(deg(r.commanded_yaw_rate), 3), num(deg(r.mean_yaw_rate), 4), num(deg(r.mean_rudder), 2),
+                        num(r.speed / units::kKnot, 2), num(r.time, 0),
+                        r.rudder_limited ? "rudder at its limit" : r.steady ? "steady" : "not steady"});
+      page.table({th("commanded yaw rate", "deg/s"), th("mean yaw rate", "deg/s"), th("mean rudder angle", "deg"),
+                  th("speed", "kn"), th("time taken", "s"), th("state")},
+                 rows, "", "Reverse-spiral points in the order run");
+      if (!p.reverse_spiral->result.ok())
+        page.line("<p class=\"fail\">Maneuver failed: " + esc(p.reverse_spiral->result.message) + "</p>");
+    }
+    page.line("</section>");
+  }
+
+  // Pull-outs.
+  if (!p.pull_outs.empty()) {
+    page.line("<section id=\"pull_out\"><h2>Pull-out tests</h2>");
+    page.line("<p class=\"note\">Steady turn, then the rudder back to its initial angle: a directionally stable ship "
+              "settles to the same yaw rate after a turn to either side.</p>");
+    std::vector<std::vector<std::string>> rows;
+    for (const PullOutResult& r : p.pull_outs) {
+      const double end = r.run.trajectory.empty() ? r.run.t_release : r.run.trajectory.back().t;
+      rows.push_back({num(deg(r.run.rudder), 1), num(r.run.t_release, 0), num(deg(r.measures.release_yaw_rate), 4),
+                      num(deg(r.measures.residual_yaw_rate), 4), num(end - r.run.t_release, 0),
+                      status_text(r.run.result, true)});
+    }
+    page.table({th("rudder angle", "deg"), th("released at", "s"), th("yaw rate at release", "deg/s"),
+                th("residual yaw rate", "deg/s"), th("run after release", "s"), th("run")},
+               rows);
+    for (std::size_t i = 0; i < p.pull_outs.size(); ++i)
+      for (std::size_t k = i + 1; k < p.pull_outs.size(); ++k) {
+        const auto &a = p.pull_outs[i], &b = p.pull_outs[k];
+        if (a.run.rudder * b.run.rudder >= 0 || !a.run.result.ok() || !b.run.result.ok()) continue;
+        const bool stable = pull_out_stable(a.measures, b.measures);
+        page.line(fmt::format("<p>{:g}°/{:g}°: the residual rates differ by {} deg/s — <span class=\"{}\">{}</span>.</p>",
+                              std::round(deg(a.run.rudder) * 10) / 10, std::round(deg(b.run.rudder) * 10) / 10,
+                              num(deg(std::abs(a.measures.residual_yaw_rate - b.measures.residual_yaw_rate)), 4),
+                              stable ? "pass" : "fail",
+                              stable ? "directionally stable" : "directionally unstable (the ship keeps turning)"));
+      }
+    figures(page, plots, "pull_out", placed);
+    page.line("</section>");
+  }
+
+  // IMO.
+  if (p.imo) {
+    const imo::Assessment& a = p.imo->assessment;
+    page.line("<section id=\"imo\"><h2>IMO manoeuvrability criteria</h2>");
+    page.line("<p>Resolution MSC.137(76) with MSC/Circ.1053. " +
+              esc(fmt::format("L = {} {}, V = {} kn ({} m/s), L/V = {} s.", num(a.length / u.length, 1), u.length_name,
+                              num(a.speed / units::kKnot, 2), num(a.speed, 3), num(a.l_over_v(), 1))) +
+              "</p>");
+    page.line("<div class=\"block\"><h3>Criteria (values and limits in ship lengths L or degrees; margin = limit "
+              "− value, positive when met)</h3><table class=\"imo\">");
+    page.line("<thead><tr><th>criterion</th><th>paragraph</th><th>value</th><th>limit</th><th>margin</th>"
+              "<th>verdict</th><th>note</th></tr></thead><tbody>");
+    int not_assessed = 0, failed = 0, assessed = 0;
+    for (const imo::Criterion& c : a.criteria) {
+      const std::string unit = c.unit == "L" ? " L" : c.unit == "deg" ? "°" : " " + c.unit;
+      page.raw("<tr><td>" + esc(c.name) + "</td><td>" + esc(c.reference) + "</td>");
+      std::string note = c.note;
+      if (note.rfind("not assessed: ", 0) == 0) note.erase(0, 14);  // the verdict says it already
+      if (c.assessed()) {
+        ++assessed;
+        failed += !c.passes();
+        page.raw("<td>" + esc(num(*c.value, 2) + unit) + "</td><td>" + esc(num(c.limit, 2) + unit) + "</td><td>" +
+                 esc(num(c.margin(), 2) + unit) + "</td>");
+        page.raw(c.passes() ? "<td class=\"pass\">pass</td>" : "<td class=\"fail\">fail</td>");
+      } else {
+        ++not_assessed;
+        page.raw("<td>–</td><td>" + esc(num(c.limit, 2) + unit) + "</td><td>–</td><td class=\"na\">not assessed</td>");
+      }
+      page.raw("<td class=\"note\">" + esc(note) + "</td>");
+      page.line("</tr>");
+    }
+    page.line("</tbody></table></div>");
+    page.line(failed ? fmt::format("<p><span class=\"fail\">Fails {} of {} assessed criteria.</span>", failed, assessed)
+                     : fmt::format("<p><span class=\"pass\">Meets all {} assessed criteria.</span>", assessed));
+    if (not_assessed) page.raw(fmt::format(" {} not assessed (see the notes).", not_assessed));
+    page.line("</p>");
+    if (!p.imo->initial.empty()) {
+      std::vector<std::vector<std::string>> rows;
+      for (const InitialTurningResult& r : p.imo->initial) {
+        const InitialTurning& m = r.measures;
+        rows.push_back({num(deg(m.rudder), 1), num(m.time, 1), num(scaled(m.distance, u.length), 0),
+                        num(scaled(m.advance, u.length), 0), num(scaled(m.distance, a.length), 2),
+                        status_text(r.run.result)});
+      }
+      page.table({th("rudder angle", "deg"), th("time", "s"), th("track distance", u.length_name),
+                  th("advance", u.length_name), th("distance", "L"), th("run")},
+                 rows, "", "Initial turning: 10° rudder to 10° change of heading");
+    }
+    if (!p.imo->zigzags.empty()) {
+      std::vector<std::vector<std::string>> rows;
+      for (const ZigzagResult& z : p.imo->zigzags) {
+        std::string ov;
+        for (std::size_t i = 0; i < std::min<std::size_t>(z.measures.overshoots.size(), 6); ++i)
+          ov += (ov.empty() ? "" : ", ") + num(deg(z.measures.overshoots[i]), 1);
+        rows.push_back({fmt::format("{:g}°/{:g}°", std::round(deg(z.run.spec.rudder)), std::round(deg(z.run.spec.heading))),
+                        z.run.spec.first_side < 0 ? "starboard" : "port", ov.empty() ? "–" : ov,
+                        status_text(z.run.result, true)});
+      }
+      page.table({th("zig-zag"), th("first rudder to"), th("overshoot angles", "deg"), th("run")}, rows, "",
+                 "IMO zig-zags");
+    }
+    figures(page, plots, "imo", placed);
+    page.line("</section>");
+  }
+
+  // Anything else drawn, then the warnings.
+  bool rest = std::find(placed.begin(), placed.end(), false) != placed.end();
+  if (rest) {
+    page.line("<section id=\"other_plots\"><h2>Other plots</h2>");
+    figures(page, plots, "", placed);
+    page.line("</section>");
+  }
+  page.line("<section id=\"warnings\"><h2>Warnings</h2>");
+  if (p.warnings.empty()) {
+    page.line("<p>None.</p>");
+  } else {
+    page.line("<ul>");
+    for (const auto& w : p.warnings) page.line("<li class=\"warning\">" + esc(w) + "</li>");
+    page.line("</ul>");
+  }
+  page.line("</section>");
+  page.line("<footer>The numbers are also in results.json and report.txt in this directory; the plots as SVG, PNG "
+            "and PDF files (linked under each plot). Units: lengths in " +
+            std::string(u.length_name) + ", speeds in knots, angles in degrees, times in seconds.</footer>");
+  page.line("</body></html>");
+  return page.str();
+}
+
+std::vector<HtmlPlot> html_plots(const std::vector<Figure>& figures, const fs::path& dir) {
+  std::vector<HtmlPlot> out;
+  for (const Figure& f : figures) {
+    HtmlPlot h;
+    h.name = f.name;
+    h.title = f.title;
+    h.group = f.group;
+    const fs::path png = dir / (f.name + ".png");
+    std::ifstream in(png, std::ios::binary);
+    if (!in) throw OutputError("cannot read " + png.string() + " back for report.html");
+    std::ostringstream s;
+    s << in.rdbuf();
+    h.png = s.str();
+    // Size from the IHDR chunk (bytes 16..23, big-endian).
+    if (h.png.size() >= 24 && h.png.compare(12, 4, "IHDR") == 0) {
+      auto be32 = [&](std::size_t i) {
+        return (static_cast<unsigned char>(h.png[i]) << 24) | (static_cast<unsigned char>(h.png[i + 1]) << 16) |
+               (static_cast<unsigned char>(h.png[i + 2]) << 8) | static_cast<unsigned char>(h.png[i + 3]);
+      };
+      h.width = static_cast<int>(be32(16));
+      h.height = static_cast<int>(be32(20));
+    }
+    for (const char* ext : {"svg", "png", "pdf"})
+      if (fs::exists(dir / (f.name + "." + ext))) h.files.push_back(f.name + "." + ext);
+    out.push_back(std::move(h));
+  }
+  return out;
+}
+
+void write_plots_and_html_report(const Prediction& p, const fs::path& dir, std::vector<fs::path>& written) {
+  const std::vector<Figure> drawn = write_plots(p, dir, written);
+  const fs::path html = dir / "report.html";
+  write_file_atomically(html, html_report(p, html_plots(drawn, dir)));
+  written.push_back(html);
+}
+
+}  // namespace shipman

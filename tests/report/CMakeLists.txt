@@ -1,0 +1,14 @@
+# Plots and the HTML report (issue 3): unit tests of the figures and the page, and the
+# files `shipman predict -o` writes, checked as a reader gets them (SVG parsed, PNG
+# decoded, report.html rendered in headless Chromium; docs/plots.md).
+add_executable(shipman_report_tests test_plots.cpp test_html_report.cpp)
+target_link_libraries(shipman_report_tests PRIVATE shipman::shipman GTest::gtest_main fmt::fmt shipman_warnings)
+target_compile_definitions(shipman_report_tests PRIVATE SHIPMAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(shipman_report_tests TEST_PREFIX "report." DISCOVERY_TIMEOUT 60)
+
+set(SHIPMAN_REPORT_CLI ${CMAKE_CURRENT_SOURCE_DIR}/cli_plots.sh)
+foreach(mode outputs html driver_missing blocked)
+  add_test(NAME report.cli.${mode}
+           COMMAND ${SHIPMAN_REPORT_CLI} ${mode} $<TARGET_FILE:shipman_cli> ${PROJECT_SOURCE_DIR}/data/ships/mariner.toml)
+  set_tests_properties(report.cli.${mode} PROPERTIES TIMEOUT 180)
+endforeach()
