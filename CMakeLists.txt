@@ -63,6 +63,12 @@ add_library(shipman
   src/prediction.cpp
   src/imo_runs.cpp
   src/analysis/imo.cpp
+  src/study/study_file.cpp
+  src/study/study_run.cpp
+  src/study/metrics.cpp
+  src/study/study_summary.cpp
+  src/study/study_plots.cpp
+  src/study/study_text.cpp
 )
 add_library(shipman::shipman ALIAS shipman)
 target_include_directories(shipman PUBLIC
@@ -73,7 +79,7 @@ target_link_libraries(shipman
   PRIVATE PkgConfig::TOMLPP fmt::fmt Boost::boost shipman_warnings)
 target_link_libraries(shipman PRIVATE PkgConfig::PLPLOT)
 
-add_executable(shipman_cli apps/shipman/main.cpp)
+add_executable(shipman_cli apps/shipman/main.cpp apps/shipman/study_command.cpp)
 set_target_properties(shipman_cli PROPERTIES OUTPUT_NAME shipman)
 target_link_libraries(shipman_cli PRIVATE shipman::shipman CLI11::CLI11 fmt::fmt shipman_warnings)
 

@@ -96,5 +96,31 @@ endforeach()
 add_test(NAME cli.sigint_keeps_outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/sigint.sh ${SHIPMAN_EXE} ${MARINER})
 add_test(NAME cli.outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/outputs.sh ${SHIPMAN_EXE} ${MARINER} ${BAD}/divergent.toml)
 
+# Studies (issue 4)
+add_executable(shipman_study_tests study/test_study.cpp study/test_findings.cpp)
+target_link_libraries(shipman_study_tests PRIVATE shipman::shipman GTest::gtest_main shipman_warnings)
+target_compile_definitions(shipman_study_tests PRIVATE
+  SHIPMAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SHIPMAN_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/../shared/spec/reference")
+gtest_discover_tests(shipman_study_tests DISCOVERY_TIMEOUT 60)
+shipman_cli_test(study_help 0 "--shard" ${SHIPMAN_EXE} study --help)
+shipman_cli_test(merge_help 0 "same study" ${SHIPMAN_EXE} merge --help)
+shipman_cli_test(study_list 0 "OK: .*3 cases \\(cases\\)" ${SHIPMAN_EXE} study ${PROJECT_SOURCE_DIR}/examples/power_plant/study.toml -o unused --list)
+foreach(case_regex
+    "unknown_key|unknown_key.toml:8: coefficients.NRDTO: unknown key \\(did you mean \"NRDOT\"\\?\\) \\(in case \"heavier\"\\)"
+    "empty_grid|empty_grid.toml:8: grid\\[0\\].values: empty grid"
+    "negative_count|negative_count.toml:7: monte_carlo.count: expected a positive whole number of samples .* found the integer -5"
+    "unknown_distribution|unknown_distribution.toml:12: monte_carlo.parameter\\[0\\].distribution: unknown distribution \"lognormal\""
+    "unknown_section|unknown_section.toml:9: monte_carlo.parameters: unknown key \\(did you mean \"parameter\"\\?\\)"
+    "bad_value|bad_value.toml:8: steering.rate: must be positive, found \"-2 deg/s\" \\(in case \"slow gear\"\\)")
+  string(REPLACE "|" ";" parts "${case_regex}")
+  list(GET parts 0 case)
+  list(GET parts 1 regex)
+  add_test(NAME cli.study.bad.${case}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study/bad_study.sh ${SHIPMAN_EXE} ${CMAKE_CURRENT_SOURCE_DIR}/study/bad/${case}.toml "${regex}")
+endforeach()
+add_test(NAME cli.study.jobs_shards_merge
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study/cli_study.sh ${SHIPMAN_EXE} ${CMAKE_CURRENT_SOURCE_DIR}/study/small_monte_carlo.toml)
+
 # Plots and HTML report (issue 3)
 add_subdirectory(report)

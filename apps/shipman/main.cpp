@@ -20,6 +20,7 @@
 #include "shipman/prediction.hpp"
 #include "shipman/report/html_report.hpp"
 #include "shipman/report/text_report.hpp"
+#include "study_command.hpp"
 
 namespace {
 
@@ -410,6 +411,7 @@ int main(int argc, char** argv) {
   std::string check_file;
   auto* check_cmd = app.add_subcommand("check", "Validate a ship file and print a one-line summary");
   check_cmd->add_option("ship", check_file, "Ship file (TOML)")->required()->check(CLI::ExistingFile);
+  const shipman::cli::StudyCommands study_commands(app);  // `study` and `merge` (docs/study.md)
 
   try {
     app.parse(argc, argv);
@@ -420,6 +422,7 @@ int main(int argc, char** argv) {
     if (predict_cmd->parsed()) return run_predict(a);
     if (check_cmd->parsed()) return run_check(check_file);
     if (imo_cmd->parsed()) return run_predict(imo_args);
+    if (const auto code = study_commands.run()) return *code;
   } catch (const InputError& e) {
     std::cerr << "shipman: bad input:\n" << e.what() << "\n";
     return kInputError;

@@ -1,0 +1,244 @@
+// The `study` and `merge` subcommands: arguments, progress display, and the calls into
+// the study library (include/shipman/study/). No physics here.
+
+#include "study_command.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <fmt/format.h>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <unistd.h>
+
+#include "shipman/core/errors.hpp"
+#include "shipman/study/results.hpp"
+#include "shipman/study/study.hpp"
+
+namespace shipman::cli {
+namespace {
+
+constexpr int kOk = 0;
+constexpr int kCaseFailed = 4;  // as `predict` when a maneuver failed
+
+/// "I/N" -> (I, N), 0 <= I < N.
+std::pair<unsigned, unsigned> parse_shard(const std::string& text) {
+  const auto bad = [&](const std::string& why) {
+    return InputError({{"", 0, "--shard", fmt::format("expected I/N with 0 <= I < N, e.g. 0/4; found \"{}\" ({})", text, why)}});
+  };
+  const auto slash = text.find('/');
+  if (slash == std::string::npos) throw bad("no /");
+  try {
+    std::size_t used = 0;
+    const long i = std::stol(text.substr(0, slash), &used);
+    if (used != slash) throw bad("I is not a whole number");
+    const std::string rest = text.substr(slash + 1);
+    const long n = std::stol(rest, &used);
+    if (used != rest.size()) throw bad("N is not a whole number");
+    if (n < 1 || n > 100000) throw bad("N must be 1 to 100000");
+    if (i < 0 || i >= n) throw bad("I must be 0 to N-1");
+    return {static_cast<unsigned>(i), static_cast<unsigned>(n)};
+  } catch (const std::invalid_argument&) {
+    throw bad("not a number");
+  } catch (const std::out_of_range&) {
+    throw bad("number out of range");
+  }
+}
+
+std::vector<std::string> split_formats(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  for (std::string part; std::getline(in, part, ',');)
+    if (!part.empty()) out.push_back(part);
+  return out;
+}
+
+/// Progress on standard error: a redrawn bar on a terminal, plain lines otherwise (at
+/// every 10 % and at most every 10 s), nothing with --progress none.
+class ProgressDisplay {
+ public:
+  ProgressDisplay(const std::string& mode, bool quiet) {
+    if (quiet || mode == "none") mode_ = Mode::None;
+    else if (mode == "bar") mode_ = Mode::Bar;
+    else if (mode == "lines") mode_ = Mode::Lines;
+    else mode_ = isatty(fileno(stderr)) ? Mode::Bar : Mode::Lines;
+  }
+  void update(const StudyProgress& p) {
+    if (mode_ == Mode::None || p.total == 0) return;
+    const double left = p.done ? p.elapsed / static_cast<double>(p.done) * static_cast<double>(p.total - p.done) : 0;
+    if (mode_ == Mode::Bar) {
+      constexpr int kWidth = 30;
+      const int filled = static_cast<int>(kWidth * p.done / p.total);
+      std::fprintf(stderr, "\rshipman: study [%s%s] %zu/%zu cases, %zu failed, %.1f s, about %.0f s left   ",
+                   std::string(static_cast<std::size_t>(filled), '#').c_str(),
+                   std::string(static_cast<std::size_t>(kWidth - filled), '.').c_str(), p.done, p.total, p.failed, p.elapsed, left);
+      if (p.done == p.total) std::fprintf(stderr, "\n");
+      std::fflush(stderr);
+      return;
+    }
+    const std::size_t decile = 10 * p.done / p.total;
+    if (p.done == p.total || decile > last_decile_ || p.elapsed - last_time_ >= 10) {
+      last_decile_ = decile;
+      last_time_ = p.elapsed;
+      std::fprintf(stderr, "shipman: study: %zu/%zu cases done, %zu failed, %.1f s\n", p.done, p.total, p.failed, p.elapsed);
+      std::fflush(stderr);
+    }
+  }
+
+ private:
+  enum class Mode { None, Bar, Lines } mode_ = Mode::Lines;
+  std::size_t last_decile_ = 0;
+  double last_time_ = 0;
+};
+
+void print_plots(const StudyPlots& plots, bool quiet) {
+  if (!plots.problem.empty()) std::cerr << "shipman: warning: " << plots.problem << "\n";
+  if (!quiet && !plots.written.empty()) std::cerr << fmt::format("shipman: wrote {} plot files to plots/\n", plots.written.size());
+}
+
+int exit_code(const StudyResults& r) {
+  for (const auto& c : r.cases)
+    if (c.status != "ok") return kCaseFailed;
+  return kOk;
+}
+
+void print_failures(const StudyResults& r) {
+  std::size_t n = 0;
+  for (const auto& c : r.cases) n += c.status != "ok";
+  if (n) std::cerr << fmt::format("shipman: {} of {} cases failed or were invalid (see report.txt / summary.csv)\n", n, r.cases.size());
+}
+
+}  // namespace
+
+StudyCommands::StudyCommands(CLI::App& app) {
+  study_ = app.add_subcommand("study", "Run a study: many cases of one ship (named cases, a grid, or Monte-Carlo)");
+  study_->footer(
+      "The study file (TOML, docs/study.md) names a base ship file, the maneuvers, and the cases:\n"
+      "[[case]] tables overriding ship-file keys, [[grid]] axes, or [monte_carlo] with a count, a\n"
+      "seed and distributions. Every case is validated before any runs. DIR receives study.json,\n"
+      "summary.csv, report.txt, statistics.csv (Monte-Carlo), plots/ and cases/NNNN_NAME/results.json.\n"
+      "Results do not depend on --jobs. With --shard I/N only the cases with index % N == I run and\n"
+      "DIR receives study.json and cases/; `shipman merge` then writes the summary.\n"
+      "Exit codes: 0 ok, 1 bad input, 2 bad usage, 3 cannot write output, 4 some case failed.");
+  study_->add_option("study", study_file_, "Study file (TOML, docs/study.md)")->required()->check(CLI::ExistingFile);
+  study_->add_option("-o,--output", output_dir_, "Output directory (required unless --list)");
+  study_->add_option("-j,--jobs", jobs_, "Worker threads (default: the machine's cores)")->check(CLI::Range(1u, 4096u));
+  study_->add_option("--shard", shard_, "Run only shard I of N (cases with index % N == I), e.g. 0/4");
+  study_->add_option("--plots", plots_, "Plot formats, comma-separated: svg,png,pdf (default: the study's [output] plots)");
+  study_->add_flag("--no-plots", no_plots_, "Do not draw plots");
+  study_->add_option("--progress", progress_, "bar, lines or none (default: bar on a terminal, lines otherwise)")
+      ->check(CLI::IsMember({"bar", "lines", "none"}));
+  study_->add_flag("--list", list_, "Validate the study and list its cases; run nothing, write nothing");
+  study_->add_flag("-q,--quiet", quiet_, "No progress and no list of files written");
+
+  merge_ = app.add_subcommand("merge", "Merge the outputs of study shards into one summary");
+  merge_->footer(
+      "Each DIR is the output of `shipman study ... --shard I/N` (its study.json). The merge checks\n"
+      "that they come from the same study and together hold every case once, then writes\n"
+      "study.json, summary.csv, report.txt and statistics.csv (Monte-Carlo) to OUT: the same files\n"
+      "as a single run. Overlay plots need the trajectories and are drawn only by a single run;\n"
+      "Monte-Carlo histograms are drawn by the merge too. Each case's results.json stays in its\n"
+      "shard's DIR/cases/ (study.json names it).");
+  merge_->add_option("dirs", merge_dirs_, "Output directories of the shards")->required()->check(CLI::ExistingDirectory);
+  merge_->add_option("-o,--output", merge_output_, "Directory for the merged summary")->required();
+  merge_->add_option("--plots", plots_, "Histogram formats, comma-separated: svg,png,pdf (default: svg)");
+  merge_->add_flag("--no-plots", no_plots_, "Do not draw histograms");
+  merge_->add_flag("-q,--quiet", quiet_, "Do not list the files written");
+}
+
+std::optional<int> StudyCommands::run() const {
+  if (study_->parsed()) return run_study();
+  if (merge_->parsed()) return run_merge();
+  return std::nullopt;
+}
+
+int StudyCommands::run_study() const {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (output_dir_.empty() && !list_) {
+    std::cerr << "shipman study: -o DIR is required (or --list to validate only); see shipman study --help\n";
+    return 2;  // bad usage, as CLI11's own errors
+  }
+  const Study study = load_study_file(study_file_);
+  for (const auto& w : study.warnings) std::cerr << "shipman: warning: " << w << "\n";
+  StudyRunOptions options;
+  options.jobs = jobs_;
+  if (!shard_.empty()) std::tie(options.shard_index, options.shard_count) = parse_shard(shard_);
+  if (list_) {
+    std::cout << fmt::format("{}: OK: \"{}\", {} case{} ({}), base {}\n", study_file_, study.title, study.cases.size(),
+                             study.cases.size() == 1 ? "" : "s", study.kind, study.base_file);
+    for (const auto& c : study.cases) {
+      if (c.index % options.shard_count != options.shard_index) continue;
+      std::string set;
+      for (const auto& i : c.inputs) set += (set.empty() ? "" : ", ") + i.key + " = " + i.text;
+      std::cout << fmt::format("  {:>4}  {}{}{}\n", c.index, c.name, set.empty() ? "" : ": " + set,
+                               c.invalid.empty() ? "" : "  [invalid: " + c.invalid + "]");
+    }
+    return kOk;
+  }
+  const std::vector<std::string> formats = no_plots_ ? std::vector<std::string>{}
+                                           : plots_.empty() ? study.output.plots
+                                                            : split_formats(plots_);
+  for (const auto& f : formats)
+    if (f != "svg" && f != "png" && f != "pdf")
+      throw InputError({{"", 0, "--plots", fmt::format("unknown plot format \"{}\"; expected svg, png or pdf", f)}});
+  options.output_dir = output_dir_;
+  const bool complete_run = options.shard_count == 1;
+  options.keep_predictions = complete_run && !formats.empty() && study.cases.size() <= study.output.overlay_limit;
+  ProgressDisplay display(progress_, quiet_);
+  options.progress = [&](const StudyProgress& p) { display.update(p); };
+  const StudyResults results = shipman::run_study(study, options);
+  const auto written = write_study_summary(results, output_dir_);
+  if (complete_run) print_plots(write_study_plots(results, output_dir_, formats), quiet_);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!quiet_) {
+    std::cerr << fmt::format("shipman: {} case{} in {:.1f} s ({:.1f} cases/s); wrote", results.cases.size(),
+                             results.cases.size() == 1 ? "" : "s", seconds, static_cast<double>(results.cases.size()) / seconds);
+    for (const auto& f : written) std::cerr << " " << f.filename().string();
+    std::cerr << fmt::format(" and cases/ to {}/\n", output_dir_);
+    if (!complete_run)
+      std::cerr << fmt::format("shipman: shard {}/{}: run the other shards, then `shipman merge DIR... -o OUT`\n",
+                               options.shard_index, options.shard_count);
+  }
+  print_failures(results);
+  return exit_code(results);
+}
+
+int StudyCommands::run_merge() const {
+  std::vector<std::pair<std::string, StudyResults>> shards;
+  for (const auto& dir : merge_dirs_) {
+    const std::string path = (std::filesystem::path(dir) / "study.json").string();
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError({{path, 0, "", "cannot open (is this the output directory of `shipman study`?)"}});
+    nlohmann::ordered_json j;
+    try {
+      j = nlohmann::ordered_json::parse(in);
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError({{path, 0, "", std::string("not valid JSON: ") + e.what()}});
+    }
+    StudyResults shard = study_results_from_json(j, path);
+    // Each case's results.json stays in its shard: name it relative to the merged output.
+    std::error_code ec;
+    std::filesystem::create_directories(merge_output_, ec);
+    const auto to_shard = std::filesystem::proximate(std::filesystem::absolute(dir), std::filesystem::absolute(merge_output_), ec);
+    if (!ec)
+      for (auto& c : shard.cases)
+        if (!c.results_file.empty()) c.results_file = (to_shard / c.results_file).lexically_normal().string();
+    shards.emplace_back(path, std::move(shard));
+  }
+  const StudyResults merged = merge_study_results(shards);
+  const auto written = write_study_summary(merged, merge_output_);
+  const std::vector<std::string> formats = no_plots_ ? std::vector<std::string>{}
+                                           : plots_.empty() ? std::vector<std::string>{"svg"}
+                                                            : split_formats(plots_);
+  print_plots(write_study_plots(merged, merge_output_, formats), quiet_);
+  if (!quiet_) {
+    std::cerr << fmt::format("shipman: merged {} cases from {} director{} into", merged.cases.size(), shards.size(),
+                             shards.size() == 1 ? "y" : "ies");
+    for (const auto& f : written) std::cerr << " " << f.filename().string();
+    std::cerr << fmt::format(" in {}/\n", merge_output_);
+  }
+  print_failures(merged);
+  return exit_code(merged);
+}
+
+}  // namespace shipman::cli

@@ -1,0 +1,157 @@
+#pragma once
+/// Running a study and what comes out (docs/study.md): the key parameters of each case,
+/// the summary table, Monte-Carlo statistics, the study report, and the merge of shards.
+///
+/// Everything in the summary is a function of the cases' results sorted by case index,
+/// so it does not depend on the number of threads, and shards merged give the summary of
+/// a single run byte for byte.
+
+#include <cstddef>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "shipman/prediction.hpp"
+#include "shipman/study/study.hpp"
+
+namespace shipman {
+
+/// A named key parameter of one case; empty when not measured (failed or not reached).
+using Metric = std::pair<std::string, std::optional<double>>;
+
+/// The key parameters of a prediction, in a fixed order, each name carrying its unit as a
+/// suffix as in results.json (docs/study.md lists them): stability, each turn of the
+/// turning-parameter table and each turning circle (advance, transfer, tactical diameter,
+/// steady radius, speed and speed loss, rpm at the final speed), each zig-zag (first and
+/// second overshoot, period, time to the first execute, lowest speed), the spiral (loop
+/// width and height, r and L/R at the end rudders) and the IMO criteria (value, and pass
+/// as 1 or 0).
+std::vector<Metric> case_metrics(const Prediction& p);
+
+/// Width and height of a spiral's hysteresis loop. At each rudder angle run both going
+/// down and coming up, the two steady yaw rates are compared; the loop is the range of
+/// angles where they differ by more than `tolerance` [rad/s]. Its width [rad] extends half
+/// a step beyond the outermost differing angles; its height is the largest difference
+/// [rad/s] (and in L/R). All zero when the sweeps agree everywhere.
+struct SpiralLoop {
+  double width = 0;
+  double height = 0;
+  double height_l_over_r = 0;
+};
+SpiralLoop spiral_loop(const std::vector<SpiralPoint>& points, double length,
+                       double tolerance = 0.01 * 3.141592653589793 / 180);
+
+/// How one case ended.
+struct CaseResult {
+  std::size_t index = 0;
+  std::string name;
+  CaseRole role = CaseRole::Base;
+  std::string status;   ///< "ok", "failed" (a maneuver failed or the prediction threw), "invalid"
+  std::string message;  ///< why, for "failed" and "invalid"
+  std::vector<StudyInput> inputs;
+  std::vector<Metric> metrics;
+  std::string results_file;  ///< relative to the output directory; "" when not written
+  /// The whole prediction, kept only when asked (overlay plots, tests).
+  std::shared_ptr<const Prediction> prediction;
+};
+
+/// The results of a study run, a shard, or a merge.
+struct StudyResults {
+  // What the study is (copied from Study; checked equal by the merge).
+  std::string title, description, file, base_file, ship_title, kind, fingerprint;
+  DisplayUnits display;
+  double length = 0, approach_speed = 0;
+  std::optional<std::uint64_t> seed;
+  std::size_t sample_count = 0;
+  std::vector<std::string> sampling;
+  std::vector<std::string> histograms;
+  std::size_t total_cases = 0;  ///< cases of the whole study
+  unsigned shard_index = 0, shard_count = 1;  ///< which cases these are (1 shard: all)
+  std::vector<CaseResult> cases;  ///< sorted by index
+  /// True when `cases` holds every case of the study (a single run or a full merge).
+  bool complete() const { return cases.size() == total_cases; }
+};
+
+/// Progress after each case (for a progress bar).
+struct StudyProgress {
+  std::size_t done = 0, total = 0, failed = 0;
+  double elapsed = 0;  ///< [s]
+  const CaseResult* last = nullptr;
+};
+
+struct StudyRunOptions {
+  unsigned jobs = 0;  ///< worker threads; 0: std::thread::hardware_concurrency()
+  unsigned shard_index = 0, shard_count = 1;  ///< run cases with index % count == index
+  /// When not empty, each case's results.json is written to
+  /// output_dir / "cases" / "NNNN_name" / "results.json" by the worker that ran it.
+  std::filesystem::path output_dir;
+  bool keep_predictions = false;  ///< keep each case's Prediction in CaseResult
+  /// Called after each case, from a worker thread, one call at a time.
+  std::function<void(const StudyProgress&)> progress;
+};
+
+/// Runs the cases of `study` (those of the shard) on a pool of `jobs` threads. Each case
+/// is independent: its own ship data, model and simulator. A case whose maneuver diverges
+/// or whose prediction throws is "failed" with its reason; the others complete. Throws
+/// OutputError when a results.json cannot be written (after the running cases finish).
+StudyResults run_study(const Study& study, const StudyRunOptions& options);
+
+/// Statistics of one metric over the Monte-Carlo samples that measured it.
+struct MetricStatistics {
+  std::string name;
+  std::size_t n = 0;               ///< samples with a value
+  std::optional<double> nominal;   ///< the nominal case's value
+  double mean = 0, sd = 0;         ///< sd: sample standard deviation (n - 1)
+  double p5 = 0, p50 = 0, p95 = 0; ///< percentiles, linear between order statistics
+  double min = 0, max = 0;
+};
+/// For every metric (pass flags included: their mean is the share passing), over the
+/// cases of role Sample in index order. Empty for a study without samples.
+std::vector<MetricStatistics> study_statistics(const StudyResults& results);
+
+/// Percentile q in [0, 1] of sorted values, linear interpolation between order statistics
+/// (position q (n - 1), as NumPy's default).
+double percentile(const std::vector<double>& sorted, double q);
+
+/// summary.csv: one row per case (index, name, role, status, message, every varied input,
+/// every metric); numbers in shortest round-trip form, empty when not measured.
+std::string summary_csv(const StudyResults& results);
+/// statistics.csv: one row per metric (Monte-Carlo only).
+std::string statistics_csv(const StudyResults& results);
+/// report.txt: what was studied, the key parameters per case, failed cases and why, and
+/// for Monte-Carlo the statistics and the IMO pass shares.
+std::string study_report(const StudyResults& results);
+
+/// study.json: everything of StudyResults except the predictions (docs/study.md).
+nlohmann::ordered_json study_json(const StudyResults& results);
+/// Reads study.json back. Throws InputError naming `source` when it is not one.
+StudyResults study_results_from_json(const nlohmann::ordered_json& json, const std::string& source);
+
+/// Combines the results of shards of one study. Throws InputError when they are of
+/// different studies (fingerprints differ), a case appears twice, or cases are missing.
+StudyResults merge_study_results(const std::vector<std::pair<std::string, StudyResults>>& shards);
+
+/// Writes study.json, and when the results are complete summary.csv, report.txt and (for
+/// Monte-Carlo) statistics.csv into `dir` (created if needed), each atomically. Returns the
+/// files written. Throws OutputError.
+std::vector<std::filesystem::path> write_study_summary(const StudyResults& results,
+                                                       const std::filesystem::path& dir);
+
+/// Plots of a complete study into dir / "plots": overlays of every case (turning circles,
+/// zig-zags, spirals r and L/R, speed, rpm against speed) when the predictions were kept,
+/// and histograms of `results.histograms` for Monte-Carlo. Never throws: when plotting is
+/// unavailable the reason is returned in `problem` and nothing else fails.
+struct StudyPlots {
+  std::vector<std::filesystem::path> written;
+  std::string problem;  ///< "" when every plot was written
+};
+StudyPlots write_study_plots(const StudyResults& results, const std::filesystem::path& dir,
+                             const std::vector<std::string>& formats);
+
+}  // namespace shipman

@@ -1,0 +1,519 @@
+// The study's summary: CSV table, statistics, text report, study.json and the merge of
+// shards. Everything here is a function of the cases sorted by index.
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <fmt/format.h>
+#include <map>
+#include <numeric>
+#include <set>
+
+#include "shipman/core/atomic_file.hpp"
+#include "shipman/core/errors.hpp"
+#include "shipman/core/units.hpp"
+#include "shipman/study/results.hpp"
+#include "study_text.hpp"
+
+namespace shipman {
+namespace {
+
+using study_text::csv_field;
+
+std::string number(double v) { return fmt::format("{}", v); }
+std::string number(const std::optional<double>& v) { return v ? number(*v) : std::string(); }
+
+/// Keys of every input and every metric, in order of first appearance over the cases.
+struct Columns {
+  std::vector<std::string> inputs, metrics;
+};
+Columns columns(const StudyResults& r) {
+  Columns c;
+  std::set<std::string> in_seen, m_seen;
+  for (const auto& cs : r.cases) {
+    for (const auto& i : cs.inputs)
+      if (in_seen.insert(i.key).second) c.inputs.push_back(i.key);
+    for (const auto& [name, v] : cs.metrics)
+      if (m_seen.insert(name).second) c.metrics.push_back(name);
+  }
+  return c;
+}
+
+const std::optional<double>* find_metric(const CaseResult& c, const std::string& name) {
+  for (const auto& m : c.metrics)
+    if (m.first == name) return &m.second;
+  return nullptr;
+}
+
+const StudyInput* find_input(const CaseResult& c, const std::string& key) {
+  const StudyInput* found = nullptr;
+  for (const auto& i : c.inputs)
+    if (i.key == key) found = &i;  // the last one set wins, as in the case
+  return found;
+}
+
+std::string input_cell(const StudyInput& i) {
+  if (i.value && i.unit.empty()) return number(*i.value);
+  return i.text;
+}
+
+bool ends_with(const std::string& s, std::string_view suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+/// Display conversion of a metric for the text report: lengths in ft when the ship's
+/// report units are imperial; C in 1e-5 as the report prints it.
+struct Display {
+  double factor = 1;
+  std::string unit;
+};
+Display display_of(const std::string& metric, const DisplayUnits& units) {
+  if (metric == "stability_C") return {1e5, "e-5"};
+  if (ends_with(metric, "_m")) return units.imperial ? Display{1 / units::kFoot, "ft"} : Display{1, "m"};
+  if (ends_with(metric, "_deg_s")) return {1, "deg/s"};
+  if (ends_with(metric, "_deg")) return {1, "deg"};
+  if (ends_with(metric, "_kn")) return {1, "kn"};
+  if (ends_with(metric, "_rpm")) return {1, "rpm"};
+  if (ends_with(metric, "_s")) return {1, "s"};
+  return {1, ""};
+}
+
+std::string fixed(double v, int width) {
+  // Enough digits for the magnitude, never more than 5 significant ones.
+  const double a = std::abs(v);
+  const int decimals = a >= 1000 ? 0 : a >= 100 ? 1 : a >= 10 ? 2 : a >= 1 ? 3 : 4;
+  return fmt::format("{:>{}.{}f}", v, width, decimals);
+}
+
+std::string cell(const std::optional<double>& v, const Display& d, int width) {
+  if (!v) return fmt::format("{:>{}}", "-", width);
+  return fixed(*v * d.factor, width);
+}
+
+/// The short table of the report: these metrics when present, in this order.
+std::vector<std::pair<std::string, std::string>> key_columns(const std::vector<std::string>& metrics) {
+  std::vector<std::pair<std::string, std::string>> out;  // metric, heading
+  auto has = [&](const std::string& m) { return std::find(metrics.begin(), metrics.end(), m) != metrics.end(); };
+  if (has("stability_C")) out.emplace_back("stability_C", "C");
+  // The 35 deg port turn when there is one, else the first turn.
+  std::string turn;
+  for (const auto& m : metrics)
+    if (m.rfind("turn_", 0) == 0 && ends_with(m, "_advance_90_m")) {
+      const std::string pre = m.substr(0, m.size() - std::string("_advance_90_m").size());
+      if (turn.empty() || pre == "turn_+35") turn = pre;
+    }
+  if (!turn.empty()) {
+    const std::string a = turn.substr(5);
+    for (const auto& [suffix, head] : std::vector<std::pair<std::string, std::string>>{
+             {"_advance_90_m", "ADV"}, {"_tactical_diameter_m", "TD"}, {"_steady_radius_m", "R"}, {"_steady_speed_kn", "U"}})
+      if (has(turn + suffix)) out.emplace_back(turn + suffix, head + a);
+  }
+  std::string zig;
+  for (const auto& m : metrics)
+    if (m.rfind("zigzag_", 0) == 0 && ends_with(m, "_overshoot_1_deg")) {
+      zig = m.substr(0, m.size() - std::string("_overshoot_1_deg").size());
+      break;
+    }
+  if (!zig.empty())
+    for (const auto& [suffix, head] : std::vector<std::pair<std::string, std::string>>{
+             {"_overshoot_1_deg", "OS1"}, {"_overshoot_2_deg", "OS2"}, {"_period_s", "PERIOD"}, {"_min_speed_kn", "UMIN"}})
+      if (has(zig + suffix)) out.emplace_back(zig + suffix, head);
+  if (has("spiral_loop_width_deg")) out.emplace_back("spiral_loop_width_deg", "LOOP W");
+  if (has("spiral_loop_height_deg_s")) out.emplace_back("spiral_loop_height_deg_s", "LOOP H");
+  return out;
+}
+
+std::string imo_label(const std::string& metric) {
+  // "imo_turning_ability_port_advance_pass" -> "turning ability port advance",
+  // "imo_10_10_zig_zag_port_first_first_overshoot_pass" -> "10/10 zig-zag port first first overshoot"
+  std::string s = metric.substr(4, metric.size() - 4 - std::string("_pass").size());
+  std::replace(s.begin(), s.end(), '_', ' ');
+  for (std::size_t at; (at = s.find("zig zag")) != std::string::npos;) s.replace(at, 7, "zig-zag");
+  if (s.size() > 5 && std::isdigit(static_cast<unsigned char>(s[0])))
+    if (const auto sp = s.find(' '); sp != std::string::npos && sp + 1 < s.size() && std::isdigit(static_cast<unsigned char>(s[sp + 1])))
+      s[sp] = '/';
+  return s;
+}
+
+}  // namespace
+
+double percentile(const std::vector<double>& sorted, double q) {
+  if (sorted.empty()) return NAN;
+  const double pos = q * static_cast<double>(sorted.size() - 1);
+  const auto i = static_cast<std::size_t>(std::floor(pos));
+  if (i + 1 >= sorted.size()) return sorted.back();
+  const double f = pos - static_cast<double>(i);
+  return sorted[i] + f * (sorted[i + 1] - sorted[i]);
+}
+
+std::vector<MetricStatistics> study_statistics(const StudyResults& r) {
+  std::vector<MetricStatistics> out;
+  const CaseResult* nominal = nullptr;
+  bool any_sample = false;
+  for (const auto& c : r.cases) {
+    if (c.role == CaseRole::Nominal) nominal = &c;
+    if (c.role == CaseRole::Sample) any_sample = true;
+  }
+  if (!any_sample) return out;
+  for (const auto& name : columns(r).metrics) {
+    MetricStatistics s;
+    s.name = name;
+    std::vector<double> v;
+    for (const auto& c : r.cases) {
+      if (c.role != CaseRole::Sample) continue;
+      if (const auto* m = find_metric(c, name); m && *m) v.push_back(**m);
+    }
+    if (nominal)
+      if (const auto* m = find_metric(*nominal, name)) s.nominal = *m;
+    s.n = v.size();
+    if (!v.empty()) {
+      double sum = 0;
+      for (double x : v) sum += x;
+      s.mean = sum / static_cast<double>(v.size());
+      double ss = 0;
+      for (double x : v) ss += (x - s.mean) * (x - s.mean);
+      s.sd = v.size() > 1 ? std::sqrt(ss / static_cast<double>(v.size() - 1)) : 0.0;
+      std::sort(v.begin(), v.end());
+      s.p5 = percentile(v, 0.05);
+      s.p50 = percentile(v, 0.50);
+      s.p95 = percentile(v, 0.95);
+      s.min = v.front();
+      s.max = v.back();
+    }
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+std::string summary_csv(const StudyResults& r) {
+  const Columns cols = columns(r);
+  std::string out = "index,name,role,status,message";
+  for (const auto& k : cols.inputs) out += "," + csv_field(k);
+  for (const auto& k : cols.metrics) out += "," + csv_field(k);
+  out += "\n";
+  for (const auto& c : r.cases) {
+    out += fmt::format("{},{},{},{},{}", c.index, csv_field(c.name), case_role_name(c.role), c.status, csv_field(c.message));
+    for (const auto& k : cols.inputs) {
+      const StudyInput* i = find_input(c, k);
+      out += "," + (i ? csv_field(input_cell(*i)) : std::string());
+    }
+    for (const auto& k : cols.metrics) {
+      const auto* m = find_metric(c, k);
+      out += "," + (m ? number(*m) : std::string());
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+std::string statistics_csv(const StudyResults& r) {
+  std::string out = "metric,n,nominal,mean,sd,p5,p50,p95,min,max\n";
+  for (const auto& s : study_statistics(r)) {
+    if (s.n == 0) {
+      out += fmt::format("{},0,{},,,,,,,\n", s.name, number(s.nominal));
+      continue;
+    }
+    out += fmt::format("{},{},{},{},{},{},{},{},{},{}\n", s.name, s.n, number(s.nominal), number(s.mean), number(s.sd),
+                       number(s.p5), number(s.p50), number(s.p95), number(s.min), number(s.max));
+  }
+  return out;
+}
+
+std::string study_report(const StudyResults& r) {
+  const Columns cols = columns(r);
+  std::string out;
+  auto line = [&](const std::string& s) { out += s + "\n"; };
+  line("SHIPMAN STUDY: " + r.title);
+  if (!r.description.empty()) line(r.description);
+  line("");
+  line(fmt::format("  STUDY FILE   {}", r.file));
+  line(fmt::format("  BASE SHIP    {} (\"{}\")", r.base_file, r.ship_title));
+  std::size_t ok = 0, failed = 0, invalid = 0;
+  for (const auto& c : r.cases) {
+    ok += c.status == "ok";
+    failed += c.status == "failed";
+    invalid += c.status == "invalid";
+  }
+  if (r.kind == "monte_carlo") {
+    line(fmt::format("  KIND         Monte-Carlo: {} samples and the nominal case, seed {}", r.sample_count, r.seed.value_or(0)));
+    for (std::size_t i = 0; i < r.sampling.size(); ++i)
+      line(fmt::format("  {:<12} {}", i == 0 ? "SAMPLED" : "", r.sampling[i]));
+  } else {
+    line(fmt::format("  KIND         {} ({} case{})", r.kind, r.total_cases, r.total_cases == 1 ? "" : "s"));
+  }
+  line(fmt::format("  CASES        {} run: {} ok, {} failed, {} invalid{}", r.cases.size(), ok, failed, invalid,
+                   r.complete() ? "" : fmt::format(" (of {}: INCOMPLETE)", r.total_cases)));
+  line("");
+
+  // Inputs and key parameters per case.
+  const auto keys = key_columns(cols.metrics);
+  const bool per_case = r.cases.size() <= 200;
+  if (per_case && r.kind != "monte_carlo" && !cols.inputs.empty()) {
+    line("INPUTS PER CASE (AS WRITTEN IN THE SHIP FILE'S TERMS)");
+    line("");
+    std::size_t w = 4;
+    for (const auto& c : r.cases) w = std::max(w, c.name.size());
+    for (const auto& c : r.cases) {
+      std::string set;
+      for (const auto& i : c.inputs) set += (set.empty() ? "" : ", ") + i.key + " = " + i.text;
+      line(fmt::format("  {:>4}  {:<{}}  {}", c.index, c.name, w, set.empty() ? "(the base ship)" : set));
+    }
+    line("");
+  }
+  if (per_case && !keys.empty()) {
+    line(fmt::format("KEY PARAMETERS PER CASE (LENGTHS IN {}, SPEEDS IN KN, ANGLES IN DEG, TIMES IN S, RATES IN DEG/S; C IN 1E-5)",
+                     r.display.imperial ? "FT" : "M"));
+    line("");
+    for (const auto& [metric, head] : keys) line(fmt::format("  {:<8} {}", head, metric));
+    line("");
+    std::size_t w = 4;
+    for (const auto& c : r.cases) w = std::max(w, std::min<std::size_t>(c.name.size(), 28));
+    std::string head = fmt::format("  {:>4}  {:<{}}  {:<7}", "#", "CASE", w, "STATUS");
+    for (const auto& [metric, h] : keys) head += fmt::format(" {:>9}", h);
+    line(head);
+    for (const auto& c : r.cases) {
+      std::string row = fmt::format("  {:>4}  {:<{}}  {:<7}", c.index, c.name.substr(0, 28), w, c.status);
+      for (const auto& [metric, h] : keys) {
+        const auto* m = find_metric(c, metric);
+        row += " " + cell(m ? *m : std::nullopt, display_of(metric, r.display), 9);
+      }
+      line(row);
+    }
+    line("");
+  } else if (!per_case) {
+    line(fmt::format("KEY PARAMETERS PER CASE: see summary.csv ({} cases)", r.cases.size()));
+    line("");
+  }
+
+  // Failures.
+  if (failed + invalid > 0) {
+    line("FAILED AND INVALID CASES");
+    line("");
+    std::size_t shown = 0;
+    for (const auto& c : r.cases) {
+      if (c.status == "ok") continue;
+      if (++shown > 50) {
+        line(fmt::format("  ... and {} more (summary.csv)", failed + invalid - 50));
+        break;
+      }
+      line(fmt::format("  {:>4}  {}  {}: {}", c.index, c.name, c.status, c.message));
+    }
+    line("");
+  }
+
+  // Monte-Carlo statistics.
+  const auto stats = study_statistics(r);
+  if (!stats.empty()) {
+    line(fmt::format("MONTE-CARLO STATISTICS OVER THE SAMPLES THAT MEASURED EACH PARAMETER (N); NOMINAL = EVERY INPUT AT ITS MEAN"));
+    line(fmt::format("(LENGTHS IN {}; PERCENTILES LINEAR BETWEEN ORDER STATISTICS; SD WITH N - 1)", r.display.imperial ? "FT" : "M"));
+    line("");
+    line(fmt::format("  {:<46} {:>6} {:>10} {:>10} {:>10} {:>10} {:>10} {:>10} {:>5}", "PARAMETER", "UNIT", "NOMINAL", "MEAN", "SD",
+                     "P5", "P50", "P95", "N"));
+    for (const auto& s : stats) {
+      if (s.name.rfind("imo_", 0) == 0 || s.n == 0) continue;
+      const Display d = display_of(s.name, r.display);
+      line(fmt::format("  {:<46} {:>6} {} {} {} {} {} {} {:>5}", s.name, d.unit, cell(s.nominal, d, 10), fixed(s.mean * d.factor, 10),
+                       fixed(s.sd * d.factor, 10), fixed(s.p5 * d.factor, 10), fixed(s.p50 * d.factor, 10),
+                       fixed(s.p95 * d.factor, 10), s.n));
+    }
+    line("");
+    bool imo = false;
+    for (const auto& s : stats) imo |= s.name.rfind("imo_", 0) == 0 && ends_with(s.name, "_pass");
+    if (imo) {
+      line("IMO MSC.137(76) CRITERIA: SHARE OF THE SAMPLES THAT PASS (OF THOSE ASSESSED); VALUES IN L OR DEG");
+      line("");
+      line(fmt::format("  {:<46} {:>8} {:>10} {:>10} {:>10} {:>10} {:>5}", "CRITERION", "NOMINAL", "VALUE P5", "P50", "P95",
+                       "PASS", "N"));
+      for (const auto& s : stats) {
+        if (s.name.rfind("imo_", 0) != 0 || !ends_with(s.name, "_pass")) continue;
+        std::string verdict = !s.nominal ? "-" : *s.nominal > 0.5 ? "PASS" : "FAIL";
+        const std::string value_name = s.name.substr(0, s.name.size() - 5) + "_value";
+        const auto v = std::find_if(stats.begin(), stats.end(), [&](const MetricStatistics& x) { return x.name == value_name; });
+        const bool has_v = v != stats.end() && v->n > 0;
+        if (s.name == "imo_all_pass") {
+          line(fmt::format("  {:<46} {:>8} {:>10} {:>10} {:>10} {:>9.1f}% {:>5}", "all criteria", verdict, "", "", "", 100 * s.mean, s.n));
+          continue;
+        }
+        line(fmt::format("  {:<46} {:>8} {} {} {} {:>9.1f}% {:>5}", imo_label(s.name), verdict,
+                         has_v ? fixed(v->p5, 10) : fmt::format("{:>10}", "-"), has_v ? fixed(v->p50, 10) : fmt::format("{:>10}", "-"),
+                         has_v ? fixed(v->p95, 10) : fmt::format("{:>10}", "-"), s.n ? 100 * s.mean : 0.0, s.n));
+      }
+      line("  (stopping ability is not assessed: the model has no astern thrust)");
+      line("");
+    }
+  }
+  line("Every case: summary.csv; each case's results: cases/NNNN_NAME/results.json (docs/study.md).");
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------
+// study.json
+
+nlohmann::ordered_json study_json(const StudyResults& r) {
+  nlohmann::ordered_json j;
+  j["shipman_study_version"] = 1;
+  j["title"] = r.title;
+  j["description"] = r.description;
+  j["study_file"] = r.file;
+  j["base_file"] = r.base_file;
+  j["ship_title"] = r.ship_title;
+  j["kind"] = r.kind;
+  j["fingerprint"] = r.fingerprint;
+  j["report_units"] = r.display.imperial ? "imperial" : "si";
+  j["length_m"] = r.length;
+  j["approach_speed_m_s"] = r.approach_speed;
+  j["seed"] = r.seed ? nlohmann::ordered_json(*r.seed) : nlohmann::ordered_json();
+  j["sample_count"] = r.sample_count;
+  j["sampling"] = r.sampling;
+  j["histograms"] = r.histograms;
+  j["total_cases"] = r.total_cases;
+  j["shard"] = {{"index", r.shard_index}, {"count", r.shard_count}};
+  nlohmann::ordered_json cases = nlohmann::ordered_json::array();
+  for (const auto& c : r.cases) {
+    nlohmann::ordered_json cj;
+    cj["index"] = c.index;
+    cj["name"] = c.name;
+    cj["role"] = case_role_name(c.role);
+    cj["status"] = c.status;
+    cj["message"] = c.message;
+    nlohmann::ordered_json inputs = nlohmann::ordered_json::array();
+    for (const auto& in : c.inputs) {
+      nlohmann::ordered_json i;
+      i["key"] = in.key;
+      i["text"] = in.text;
+      i["value"] = in.value ? nlohmann::ordered_json(*in.value) : nlohmann::ordered_json();
+      i["unit"] = in.unit;
+      inputs.push_back(std::move(i));
+    }
+    cj["inputs"] = std::move(inputs);
+    nlohmann::ordered_json metrics = nlohmann::ordered_json::object();
+    for (const auto& [name, v] : c.metrics) metrics[name] = v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json();
+    cj["metrics"] = std::move(metrics);
+    cj["results_file"] = c.results_file;
+    cases.push_back(std::move(cj));
+  }
+  j["cases"] = std::move(cases);
+  return j;
+}
+
+StudyResults study_results_from_json(const nlohmann::ordered_json& j, const std::string& source) {
+  auto bad = [&](const std::string& why) {
+    return InputError({{source, 0, "", "not a shipman study.json: " + why}});
+  };
+  if (!j.is_object() || !j.contains("shipman_study_version")) throw bad("no shipman_study_version");
+  if (j["shipman_study_version"] != 1) throw bad(fmt::format("version {} (this shipman reads 1)", j["shipman_study_version"].dump()));
+  try {
+    StudyResults r;
+    r.title = j.at("title").get<std::string>();
+    r.description = j.at("description").get<std::string>();
+    r.file = j.at("study_file").get<std::string>();
+    r.base_file = j.at("base_file").get<std::string>();
+    r.ship_title = j.at("ship_title").get<std::string>();
+    r.kind = j.at("kind").get<std::string>();
+    r.fingerprint = j.at("fingerprint").get<std::string>();
+    r.display.imperial = j.at("report_units").get<std::string>() == "imperial";
+    r.length = j.at("length_m").get<double>();
+    r.approach_speed = j.at("approach_speed_m_s").get<double>();
+    if (!j.at("seed").is_null()) r.seed = j.at("seed").get<std::uint64_t>();
+    r.sample_count = j.at("sample_count").get<std::size_t>();
+    r.sampling = j.at("sampling").get<std::vector<std::string>>();
+    r.histograms = j.at("histograms").get<std::vector<std::string>>();
+    r.total_cases = j.at("total_cases").get<std::size_t>();
+    r.shard_index = j.at("shard").at("index").get<unsigned>();
+    r.shard_count = j.at("shard").at("count").get<unsigned>();
+    for (const auto& cj : j.at("cases")) {
+      CaseResult c;
+      c.index = cj.at("index").get<std::size_t>();
+      c.name = cj.at("name").get<std::string>();
+      const std::string role = cj.at("role").get<std::string>();
+      bool known = false;
+      for (CaseRole k : {CaseRole::Named, CaseRole::Grid, CaseRole::Nominal, CaseRole::Sample, CaseRole::Base})
+        if (role == case_role_name(k)) {
+          c.role = k;
+          known = true;
+        }
+      if (!known) throw bad(fmt::format("unknown case role \"{}\"", role));
+      c.status = cj.at("status").get<std::string>();
+      c.message = cj.at("message").get<std::string>();
+      for (const auto& ij : cj.at("inputs")) {
+        StudyInput in;
+        in.key = ij.at("key").get<std::string>();
+        in.text = ij.at("text").get<std::string>();
+        if (!ij.at("value").is_null()) in.value = ij.at("value").get<double>();
+        in.unit = ij.at("unit").get<std::string>();
+        c.inputs.push_back(std::move(in));
+      }
+      for (const auto& [name, v] : cj.at("metrics").items())
+        c.metrics.emplace_back(name, v.is_null() ? std::nullopt : std::optional<double>(v.get<double>()));
+      c.results_file = cj.at("results_file").get<std::string>();
+      r.cases.push_back(std::move(c));
+    }
+    return r;
+  } catch (const nlohmann::json::exception& e) {
+    throw bad(e.what());
+  }
+}
+
+StudyResults merge_study_results(const std::vector<std::pair<std::string, StudyResults>>& shards) {
+  if (shards.empty()) throw InputError({{"", 0, "", "nothing to merge"}});
+  const StudyResults& first = shards.front().second;
+  std::vector<InputProblem> problems;
+  StudyResults out = first;
+  out.cases.clear();
+  out.shard_index = 0;
+  out.shard_count = 1;
+  std::map<std::size_t, std::string> seen;  // index -> source
+  for (const auto& [source, s] : shards) {
+    if (s.fingerprint != first.fingerprint || s.total_cases != first.total_cases)
+      problems.push_back({source, 0, "fingerprint",
+                          fmt::format("not the same study as {} (study \"{}\", fingerprint {}, {} cases; there \"{}\", {}, {} cases): "
+                                      "shards must come from the same study file and base ship file",
+                                      shards.front().first, s.title, s.fingerprint, s.total_cases, first.title, first.fingerprint,
+                                      first.total_cases)});
+    for (const auto& c : s.cases) {
+      if (auto [it, fresh] = seen.emplace(c.index, source); !fresh) {
+        problems.push_back({source, 0, fmt::format("cases[{}]", c.index),
+                            fmt::format("case {} (\"{}\") is also in {}: merge each shard once", c.index, c.name, it->second)});
+        continue;
+      }
+      out.cases.push_back(c);
+    }
+  }
+  if (problems.empty() && out.cases.size() != first.total_cases) {
+    std::string missing;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < first.total_cases; ++i)
+      if (!seen.count(i)) {
+        if (++n <= 10) missing += (missing.empty() ? "" : ", ") + std::to_string(i);
+      }
+    if (n > 10) missing += fmt::format(" and {} more", n - 10);
+    problems.push_back({shards.front().first, 0, "cases",
+                        fmt::format("{} of the study's {} cases are missing ({}); merge the outputs of every shard "
+                                    "(--shard I/N for I = 0 .. N-1)",
+                                    n, first.total_cases, missing)});
+  }
+  if (!problems.empty()) throw InputError(problems);
+  std::sort(out.cases.begin(), out.cases.end(), [](const CaseResult& a, const CaseResult& b) { return a.index < b.index; });
+  return out;
+}
+
+std::vector<std::filesystem::path> write_study_summary(const StudyResults& r, const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw OutputError(fmt::format("cannot create output directory {}: {}", dir.string(), ec.message()));
+  std::vector<std::pair<std::filesystem::path, std::string>> files;
+  files.emplace_back(dir / "study.json", study_json(r).dump(1) + "\n");
+  if (r.complete()) {
+    files.emplace_back(dir / "summary.csv", summary_csv(r));
+    files.emplace_back(dir / "report.txt", study_report(r));
+    if (r.kind == "monte_carlo") files.emplace_back(dir / "statistics.csv", statistics_csv(r));
+  }
+  std::vector<std::filesystem::path> written;
+  for (const auto& [path, content] : files) {
+    write_file_atomically(path, content);
+    written.push_back(path);
+  }
+  return written;
+}
+
+}  // namespace shipman

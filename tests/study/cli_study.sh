@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Usage: cli_study.sh SHIPMAN STUDY
+# `shipman study` as a user runs it: --jobs 1 and --jobs 2 write identical files; three
+# shards merged give exactly the single run's summary; progress lines without a terminal;
+# no temporary file left; merging an incomplete set of shards is refused.
+set -u
+exe=$1; study=$2
+dir=$(mktemp -d); trap 'rm -rf "$dir"' EXIT
+fail() { printf 'FAIL: %s\n' "$1"; exit 1; }
+
+"$exe" study "$study" -o "$dir/j1" --jobs 1 2>"$dir/j1.err" || fail "study --jobs 1 exited $?: $(cat "$dir/j1.err")"
+"$exe" study "$study" -o "$dir/j2" --jobs 2 -q || fail "study --jobs 2 exited $?"
+grep -q 'cases done' "$dir/j1.err" || fail "no progress lines on a non-terminal: $(cat "$dir/j1.err")"
+for f in summary.csv statistics.csv report.txt study.json; do
+  [ -s "$dir/j1/$f" ] || fail "missing $f"
+  cmp -s "$dir/j1/$f" "$dir/j2/$f" || fail "$f differs between --jobs 1 and --jobs 2"
+done
+n=$(ls "$dir/j1/cases" | wc -l)
+[ "$n" -eq 9 ] || fail "expected 9 case directories, found $n"
+diff -r "$dir/j1/cases" "$dir/j2/cases" >/dev/null || fail "per-case results differ between --jobs 1 and --jobs 2"
+
+for i in 0 1 2; do
+  "$exe" study "$study" -o "$dir/s$i" --shard "$i/3" -q || fail "shard $i/3 exited $?"
+  [ -e "$dir/s$i/summary.csv" ] && fail "a shard wrote summary.csv"
+done
+"$exe" merge "$dir/s2" "$dir/s0" "$dir/s1" -o "$dir/merged" -q || fail "merge exited $?"
+for f in summary.csv statistics.csv report.txt; do
+  cmp -s "$dir/j1/$f" "$dir/merged/$f" || fail "merged $f differs from the single run's"
+done
+
+out=$("$exe" merge "$dir/s0" "$dir/s1" -o "$dir/incomplete" 2>&1); code=$?
+[ "$code" -eq 1 ] || fail "incomplete merge: expected exit 1, got $code"
+printf '%s\n' "$out" | grep -q 'cases are missing' || fail "incomplete merge message: $out"
+out=$("$exe" study "$study" -o "$dir/x" --shard 3/3 2>&1); code=$?
+[ "$code" -eq 1 ] || fail "--shard 3/3: expected exit 1, got $code"
+printf '%s\n' "$out" | grep -q -- '--shard: expected I/N' || fail "--shard message: $out"
+
+find "$dir" -name '*.tmp-*' | grep -q . && fail "temporary file left behind"
+head -3 "$dir/merged/report.txt"
+exit 0
