@@ -9,20 +9,28 @@ BUILD_DIR=${BUILD_DIR:-build-fuzz}
 SECONDS_PER_TARGET=${FUZZ_SECONDS:-60}
 cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
       -DSHIPMAN_FUZZ=ON -DSHIPMAN_SANITIZE=ON -DSHIPMAN_BUILD_TESTS=OFF >/dev/null
-cmake --build "$BUILD_DIR" --parallel --target fuzz_ship_file
-corpus="$BUILD_DIR/corpus/ship_file"
-mkdir -p "$corpus"
-cp data/ships/*.toml tests/cli/bad/*.toml "$corpus"/
+cmake --build "$BUILD_DIR" --parallel --target fuzz_ship_file fuzz_study_file
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 export ASAN_OPTIONS=detect_leaks=1
-log="$BUILD_DIR/fuzz_ship_file.log"
-status=0
-"$BUILD_DIR/fuzz/fuzz_ship_file" "$corpus" -max_total_time="$SECONDS_PER_TARGET" -timeout=10 \
-    -rss_limit_mb=2048 -max_len=16384 -print_final_stats=1 -artifact_prefix="$BUILD_DIR/" >"$log" 2>&1 || status=$?
-grep -E "stat::number_of_executed_units|stat::peak_rss_mb|DONE" "$log" || true
-if [ "$status" -ne 0 ]; then
-  echo "fuzz/run.sh: fuzz_ship_file failed (exit $status); the end of $log:" >&2
-  tail -60 "$log" >&2
-  exit "$status"
-fi
-echo "fuzz/run.sh: fuzz_ship_file: no crash in ${SECONDS_PER_TARGET} s"
+mkdir -p "$BUILD_DIR/corpus/ship_file" "$BUILD_DIR/corpus/study_file"
+cp data/ships/*.toml tests/cli/bad/*.toml "$BUILD_DIR/corpus/ship_file"/
+for f in examples/*/study.toml tests/study/bad/*.toml tests/study/*.toml; do
+  cp "$f" "$BUILD_DIR/corpus/study_file/$(echo "$f" | tr / _)"
+done
+fail=0
+for target in ship_file study_file; do
+  log="$BUILD_DIR/fuzz_$target.log"
+  status=0
+  "$BUILD_DIR/fuzz/fuzz_$target" "$BUILD_DIR/corpus/$target" -max_total_time="$SECONDS_PER_TARGET" -timeout=10 \
+      -rss_limit_mb=2048 -max_len=16384 -print_final_stats=1 -artifact_prefix="$BUILD_DIR/$target-" >"$log" 2>&1 ||
+    status=$?
+  runs=$(grep -oE "stat::number_of_executed_units: *[0-9]+" "$log" | grep -oE "[0-9]+$" || echo "?")
+  if [ "$status" -ne 0 ]; then
+    echo "fuzz/run.sh: fuzz_$target FAILED (exit $status) after $runs executions; the end of $log:" >&2
+    tail -60 "$log" >&2
+    fail=1
+  else
+    echo "fuzz/run.sh: fuzz_$target: $runs executions in ${SECONDS_PER_TARGET} s, no crash, no sanitizer report"
+  fi
+done
+exit "$fail"
