@@ -4,8 +4,6 @@
 //   (c) the complete 1965 MARINER standard set, classic and adaptive.
 
 #include <benchmark/benchmark.h>
-#include <cstdlib>
-#include <malloc.h>
 
 #include "shipman/integrate/classic_euler.hpp"
 #include "shipman/integrate/dopri5.hpp"
@@ -17,15 +15,6 @@ namespace {
 
 using namespace shipman;
 
-// The allocator setting of the shipman program (apps/shipman/main.cpp): freed trajectory
-// memory stays in the heap. Without it every prediction faults its ~6 MB of samples in
-// afresh (bench/README.md gives both figures).
-const bool kAllocatorTuned = [] {
-  if (std::getenv("SHIPMAN_BENCH_DEFAULT_MALLOC")) return false;
-  mallopt(M_MMAP_THRESHOLD, 256 << 20);
-  mallopt(M_TRIM_THRESHOLD, 512 << 20);
-  return true;
-}();
 
 const ShipFile& mariner_file() {
   static const ShipFile file = load_ship_file(std::string(SHIPMAN_SOURCE_DIR) + "/data/ships/mariner.toml");
@@ -117,7 +106,6 @@ void BM_StandardSet(benchmark::State& state, bool classic) {
     benchmark::DoNotOptimize(p);
   }
   state.SetItemsProcessed(state.iterations());
-  state.SetLabel(kAllocatorTuned ? "heap kept" : "default malloc");
 }
 BENCHMARK_CAPTURE(BM_StandardSet, classic, true)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_StandardSet, adaptive, false)->Unit(benchmark::kMillisecond);

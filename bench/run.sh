@@ -11,20 +11,21 @@ cmake --build "$BUILD_DIR" --parallel >/dev/null
 # The whole process: load, fit, the report's maneuvers, report.txt, results.json, CSVs.
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
-run() { "$BUILD_DIR/shipman" predict data/ships/mariner.toml --classic --no-imo --no-pull-out \
-          --no-reverse-spiral --zigzag 20/20 -q -o "$out" "$@"; }
-run  # warm the page cache
+"$BUILD_DIR/shipman" predict data/ships/mariner.toml --classic --no-imo --no-pull-out \
+  --no-reverse-spiral --zigzag 20/20 -q -o "$out" # warm the page cache
 python3 - "$BUILD_DIR/shipman" "$out" <<'PY'
 import subprocess, sys, time
 exe, out = sys.argv[1], sys.argv[2]
-cmd = [exe, "predict", "data/ships/mariner.toml", "--classic", "--no-imo", "--no-pull-out",
-       "--no-reverse-spiral", "--zigzag", "20/20", "-q", "-o", out]
-times = []
-for _ in range(20):
-    t0 = time.perf_counter()
-    subprocess.run(cmd, check=True)
-    times.append(time.perf_counter() - t0)
-times.sort()
-print(f"shipman predict --classic (1965 standard set, all report files), whole process: "
-      f"median {1e3 * times[len(times) // 2]:.1f} ms, best {1e3 * times[0]:.1f} ms over 20 runs")
+base = [exe, "predict", "data/ships/mariner.toml", "--classic", "--no-imo", "--no-pull-out",
+        "--no-reverse-spiral", "--zigzag", "20/20", "-q", "-o", out]
+for what, extra, n in (("report.txt, results.json, CSVs (--no-plots)", ["--no-plots"], 40),
+                       ("and every plot and report.html", [], 10)):
+    times = []
+    for _ in range(n):
+        t0 = time.perf_counter()
+        subprocess.run(base + extra, check=True)
+        times.append(time.perf_counter() - t0)
+    times.sort()
+    print(f"shipman predict --classic, 1965 standard set, whole process writing {what}: "
+          f"median {1e3 * times[len(times) // 2]:.1f} ms, best {1e3 * times[0]:.1f} ms over {n} runs")
 PY

@@ -8,7 +8,6 @@
 #include <filesystem>
 #include <fmt/format.h>
 #include <iostream>
-#include <malloc.h>
 #include <sstream>
 
 #include "shipman/core/atomic_file.hpp"
@@ -49,6 +48,7 @@ struct PredictArgs {
   std::vector<double> reverse_spiral;  ///< FROM,TO,STEP [deg/s]
   bool no_reverse_spiral = false;
   bool no_pull_out = false;
+  bool no_plots = false;
   bool imo_only = false;               ///< `shipman imo`: the IMO maneuvers and table only
   bool json = false;
   bool quiet = false;
@@ -260,7 +260,7 @@ int run_predict(const PredictArgs& a) {
       // The plots and report.html come after the text outputs: a plotting failure (a
       // PLplot driver missing, say) leaves those written and complete (docs/plots.md).
       try {
-        write_plots_and_html_report(p, dir, drawn);
+        if (!a.no_plots) write_plots_and_html_report(p, dir, drawn);
       } catch (const OutputError& e) {
         throw OutputError(fmt::format("{}\n(report.txt, results.json and the CSV histories were written to {}; "
                                       "report.html and the plots were not all written)",
@@ -270,7 +270,7 @@ int run_predict(const PredictArgs& a) {
     if (!a.quiet) {
       std::cerr << fmt::format("shipman: wrote {} files to {}/:", files.size() + drawn.size(), dir.string());
       for (const auto& f : files) std::cerr << " " << f.first.filename().string();
-      std::cerr << " report.html; plots (.svg .png .pdf):";
+      if (!a.no_plots) std::cerr << " report.html; plots (.svg .png .pdf):";
       for (const auto& f : drawn)
         if (f.extension() == ".svg") std::cerr << " " << f.stem().string();
       std::cerr << "\n";
@@ -330,11 +330,6 @@ static const CLI::Validator kToleranceRange(
     "1e-14..1e-2");
 
 int main(int argc, char** argv) {
-  // Trajectories are large vectors that grow by doubling; keep freed memory in the heap
-  // for the next maneuver instead of returning it to the kernel and faulting it back in
-  // page by page (4x the time of the classic standard set on this machine; bench/README.md).
-  mallopt(M_MMAP_THRESHOLD, 256 << 20);
-  mallopt(M_TRIM_THRESHOLD, 512 << 20);
   CLI::App app{"shipman - prediction of the standard maneuvers of surface ships\n"
                "(turning circle, zig-zag, spiral) from the nonlinear Abkowitz model;\n"
                "the successor of DTMB program XPMC (Strom-Tejsen, 1965)."};
@@ -388,6 +383,7 @@ int main(int argc, char** argv) {
       ->delimiter(',')->expected(3);
   predict_cmd->add_flag("--no-reverse-spiral", a.no_reverse_spiral, "Do not run the reverse spiral");
   predict_cmd->add_flag("--no-pull-out", a.no_pull_out, "Do not run the pull-out tests");
+  predict_cmd->add_flag("--no-plots", a.no_plots, "With -o: write the text, JSON and CSV outputs only, no plots or report.html");
   predict_cmd->add_flag("--json", a.json, "Without -o: print results.json instead of the report");
   predict_cmd->add_flag("-q,--quiet", a.quiet, "Do not list the files written");
 

@@ -7,6 +7,8 @@
 #include <cstddef>
 #include <vector>
 
+#include "shipman/core/large_blocks.hpp"
+
 namespace shipman {
 
 /// Indices of the state vector x = (u, v, r, psi, x0, y0) used by the integrators.
@@ -52,7 +54,8 @@ struct Sample {
 class Trajectory {
  public:
   void push(const Sample& s) { samples_.push_back(s); }
-  const std::vector<Sample>& samples() const { return samples_; }
+  using Samples = std::vector<Sample, LargeBlockAllocator<Sample>>;
+  const Samples& samples() const { return samples_; }
   bool empty() const { return samples_.empty(); }
   std::size_t size() const { return samples_.size(); }
   const Sample& front() const { return samples_.front(); }
@@ -68,7 +71,7 @@ class Trajectory {
 
  private:
   std::size_t segment(double t) const;
-  std::vector<Sample> samples_;
+  Samples samples_;
 };
 
 }  // namespace shipman
