@@ -57,6 +57,7 @@ add_library(shipman
   src/analysis/trajectory_analysis.cpp
   src/io/ship_file.cpp
   src/io/results_json.cpp
+  src/io/toml_text.cpp
   src/io/history_csv.cpp
   src/report/text_report.cpp
   src/report/plots.cpp

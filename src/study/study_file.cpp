@@ -17,6 +17,7 @@
 #include <sstream>
 #include <toml++/toml.h>
 
+#include "io/toml_text.hpp"
 #include "shipman/core/errors.hpp"
 #include "shipman/core/units.hpp"
 #include "shipman/io/ship_file.hpp"
@@ -82,17 +83,8 @@ class Problems {
   std::vector<InputProblem> list_;
 };
 
-int line_of(const toml::node& n) { return static_cast<int>(n.source().begin.line); }
-
-std::string type_name(const toml::node& n) {
-  if (n.is_string()) return fmt::format("the string \"{}\"", n.value<std::string>().value_or(""));
-  if (n.is_integer()) return fmt::format("the integer {}", n.value<int64_t>().value_or(0));
-  if (n.is_floating_point()) return fmt::format("the number {}", n.value<double>().value_or(0));
-  if (n.is_boolean()) return n.value<bool>().value_or(false) ? "true" : "false";
-  if (n.is_array()) return "an array";
-  if (n.is_table()) return "a table";
-  return "a date or time";
-}
+using toml_text::line_of;
+using toml_text::type_name;
 
 /// Reports every key of `table` not in `known`, with the nearest known key.
 void check_keys(Problems& P, const toml::table& table, const std::string& prefix,
@@ -100,7 +92,7 @@ void check_keys(Problems& P, const toml::table& table, const std::string& prefix
   for (auto&& [k, n] : table) {
     if (std::find(known.begin(), known.end(), k.str()) != known.end()) continue;
     P.add(static_cast<int>(k.source().begin.line), prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str()),
-          fmt::format("unknown key{}", study_text::suggestion(k.str(), known)));
+          fmt::format("unknown key{}", toml_text::suggestion(k.str(), known)));
   }
 }
 
@@ -294,7 +286,7 @@ std::string apply_option(PredictionOptions& o, bool& interpolation_set, const st
     std::string e = "expected one of";
     for (const auto& c : choices) e += " \"" + c + "\"";
     std::string found = type_name(v);
-    if (v.is_string()) found += study_text::suggestion(*v.value<std::string>(), choices);
+    if (v.is_string()) found += toml_text::suggestion(*v.value<std::string>(), choices);
     return e + ", found " + found;
   };
   auto positive = [&](double lo, double hi) -> std::optional<double> {
@@ -357,7 +349,7 @@ std::string apply_option(PredictionOptions& o, bool& interpolation_set, const st
     o.events = *s == "interpolated" ? EventLocation::Interpolated : EventLocation::FirstSample;
     return "";
   }
-  return fmt::format("unknown option{}", study_text::suggestion(name, kOptionKeys));
+  return fmt::format("unknown option{}", toml_text::suggestion(name, kOptionKeys));
 }
 
 // ---------------------------------------------------------------------------------------
@@ -674,7 +666,7 @@ StudyOutputSettings read_output(Problems& P, const toml::table& root) {
           const std::string s = *e.value<std::string>();
           if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), s) == allowed.end())
             P.add(line_of(e), fmt::format("output.{}[{}]", key, i),
-                  fmt::format("expected one of \"svg\" \"png\" \"pdf\", found \"{}\"{}", s, study_text::suggestion(s, allowed)));
+                  fmt::format("expected one of \"svg\" \"png\" \"pdf\", found \"{}\"{}", s, toml_text::suggestion(s, allowed)));
           out.push_back(s);
         }
       };
@@ -865,7 +857,7 @@ void read_parameter(Problems& P, const toml::table& t, const std::string& prefix
   const auto dist = get_string(P, t, prefix, "distribution", true, pline);
   if (dist && std::find(dists.begin(), dists.end(), *dist) == dists.end())
     P.add(line_of(*t.get("distribution")), prefix + ".distribution",
-          fmt::format("unknown distribution \"{}\"{}; expected \"normal\" or \"uniform\"", *dist, study_text::suggestion(*dist, dists)));
+          fmt::format("unknown distribution \"{}\"{}; expected \"normal\" or \"uniform\"", *dist, toml_text::suggestion(*dist, dists)));
   const auto mean = get_number(P, t, prefix, "mean", false, pline);
   const auto sd = get_number(P, t, prefix, "sd", false, pline);
   const auto sd_percent = get_number(P, t, prefix, "sd_percent", false, pline);

@@ -7,12 +7,6 @@
 
 namespace shipman::study_text {
 
-/// Case-insensitive Levenshtein distance.
-std::size_t edit_distance(std::string_view a, std::string_view b);
-
-/// " (did you mean \"X\"?)" for the nearest of `known`, or "" when none is near.
-std::string suggestion(std::string_view key, const std::vector<std::string>& known);
-
 /// A CSV field, quoted when it holds a comma, quote or line break.
 std::string csv_field(std::string_view s);
 

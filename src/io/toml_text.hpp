@@ -1,0 +1,25 @@
+#pragma once
+// Helpers for the messages of the TOML loaders (ship file, study file); private to the
+// library. Every message names what was found: `type_name` says it in words, `line_of`
+// where, `suggestion` which known key was probably meant.
+
+#include <string>
+#include <string_view>
+#include <toml++/toml.h>
+#include <vector>
+
+namespace shipman::toml_text {
+
+/// Case-insensitive Levenshtein distance.
+std::size_t edit_distance(std::string_view a, std::string_view b);
+
+/// " (did you mean \"X\"?)" for the nearest of `known`, or "" when none is near.
+std::string suggestion(std::string_view key, const std::vector<std::string>& known);
+
+/// "the string \"x\"", "the integer 3", "an array", ...
+std::string type_name(const toml::node& n);
+
+/// The line a node starts on.
+int line_of(const toml::node& n);
+
+}  // namespace shipman::toml_text
