@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "report/markup.hpp"
 #include "shipman/core/atomic_file.hpp"
 #include "shipman/core/errors.hpp"
 #include "shipman/core/units.hpp"
@@ -16,20 +17,7 @@ using units::deg;
 
 namespace {
 
-std::string esc(std::string_view s) {
-  std::string out;
-  out.reserve(s.size());
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+std::string esc(std::string_view s) { return xml_escape(s); }
 
 std::string base64(std::string_view bytes) {
   static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";

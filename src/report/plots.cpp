@@ -17,6 +17,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "report/markup.hpp"
 #include "shipman/core/atomic_file.hpp"
 #include "shipman/core/errors.hpp"
 #include "shipman/core/units.hpp"
@@ -1098,19 +1099,6 @@ Frame render_to(const Figure& f, PlotFormat format, const fs::path& file, int pn
   return frame;
 }
 
-std::string xml_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 /// Adds a <title> and the series metadata (docs/plots.md) after the <svg> start tag.
 std::string with_metadata(std::string svg, const Figure& f, const Frame& fr) {
