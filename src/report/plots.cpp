@@ -467,7 +467,9 @@ Figure spiral_figure(const std::vector<SpiralSeries>& series, const PlotSettings
   f.subtitle = subtitle_with(settings, "rudder + to port, turn + to starboard");
   f.x_label = "rudder angle δ [deg]   (← starboard | port →)";
   f.y_label = lr ? "L/R = L·r/U [–]   (starboard turn +)" : "steady yaw rate r [deg/s]   (starboard turn +)";
-  f.legend = LegendPlace::TopRight;
+  // One ship's legend fits in the empty upper-right quadrant; an overlay's long legend
+  // would cover the loops of the unstable forms near the origin: below the chart.
+  f.legend = series.size() == 1 ? LegendPlace::TopRight : LegendPlace::Below;
   f.x_grid = {0};
   f.y_grid = {0};
   Range xr, yr;
@@ -561,7 +563,10 @@ Figure spiral_figure(const std::vector<SpiralSeries>& series, const PlotSettings
   f.x_max = x1;
   f.y_min = y0;
   f.y_max = y1;
-  f.aspect = 0.68;
+  // A legend below takes page height: give it its own, so the chart keeps its shape.
+  std::size_t legend_lines = 0;
+  for (const PlotLine& l : f.lines) legend_lines += !l.legend.empty();
+  f.aspect = f.legend == LegendPlace::Below ? 0.68 + 0.035 * static_cast<double>(legend_lines) : 0.68;
   return f;
 }
 
