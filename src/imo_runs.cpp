@@ -21,7 +21,7 @@ ImoResult run_imo(const ManeuverContext& ctx, const ShipData& ship, EventLocatio
     TurningResult t;
     t.run = run_turning_circle(ctx, sides[k] * turn_rudder, units::rad(180.0) + 1e-9, 20000);
     t.parameters = t.run.result.ok() ? turning_parameters(t.run.trajectory, t.run.command, location)
-                                     : TurningParameters{t.run.command};
+                                     : unmeasured_turn(t.run.command);
     const std::string how = fmt::format("{:g} deg {} rudder", units::deg(turn_rudder), side_name[k]);
     imo::Criterion adv{fmt::format("turning ability, {}: advance", side_name[k]), "5.2.1", "L", std::nullopt,
                        imo::kAdvanceLimit, how + "; advance at 90 deg change of heading"};

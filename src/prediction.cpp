@@ -99,7 +99,7 @@ Prediction predict(const ShipData& ship, const PredictionSpec& spec,
     t.run = run_turning_circle(ctx, command, spec.turning_heading_change, spec.turning_time_limit);
     // A failed run measures nothing: its parameters stay empty (the run status says why).
     t.parameters = t.run.result.ok() ? turning_parameters(t.run.trajectory, command, location)
-                                     : TurningParameters{command};
+                                     : unmeasured_turn(command);
     note_failure(fmt::format("turning circle at {:.1f} deg rudder", units::deg(command)), t.run.result);
     if (t.run.result.status == RunStatus::TimeLimit)
       p.warnings.push_back(fmt::format(

@@ -24,6 +24,13 @@ struct TurningParameters {
   std::optional<double> steady_radius, steady_drift, steady_speed;
 };
 
+/// The parameters of a turn that could not be measured (its run failed): the rudder only.
+inline TurningParameters unmeasured_turn(double rudder) {
+  TurningParameters p;
+  p.rudder = rudder;
+  return p;
+}
+
 /// Parameters of a turn started at the trajectory's first sample. Transfer and maximum
 /// transfer keep their sign (port negative); the tactical diameter is |transfer at 180|.
 /// Maxima of advance and transfer are taken within the first 360 deg of heading change.
