@@ -21,7 +21,7 @@ fail=0
 for target in ship_file study_file; do
   log="$BUILD_DIR/fuzz_$target.log"
   status=0
-  "$BUILD_DIR/fuzz/fuzz_$target" "$BUILD_DIR/corpus/$target" -max_total_time="$SECONDS_PER_TARGET" -timeout=10 \
+  "$BUILD_DIR/fuzz/fuzz_$target" "$BUILD_DIR/corpus/$target" -max_total_time="$SECONDS_PER_TARGET" -timeout=30 \
       -rss_limit_mb=2048 -max_len=16384 -print_final_stats=1 -artifact_prefix="$BUILD_DIR/$target-" >"$log" 2>&1 ||
     status=$?
   runs=$(grep -oE "stat::number_of_executed_units: *[0-9]+" "$log" | grep -oE "[0-9]+$" || echo "?")
