@@ -27,6 +27,13 @@ for f in tests/cli/bad/warn_*.toml; do
   row "$(basename "$f" .toml | sed 's/warn_//; s/_/ /g')" "$exe" check "$f"
 done
 echo
+echo "| bad study file | command | exit | message |"
+echo "|---|---|---|---|"
+for f in tests/study/bad/*.toml; do
+  row "$(basename "$f" .toml | sed 's/_/ /g')" "$exe" study "$f" -o /tmp/shipman-bad-study-table
+done
+rm -rf /tmp/shipman-bad-study-table
+echo
 echo "| bad option | command | exit | message |"
 echo "|---|---|---|---|"
 m=data/ships/mariner.toml
