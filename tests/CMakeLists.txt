@@ -112,7 +112,9 @@ foreach(case_regex
     "negative_count|negative_count.toml:7: monte_carlo.count: expected a positive whole number of samples .* found the integer -5"
     "unknown_distribution|unknown_distribution.toml:12: monte_carlo.parameter\\[0\\].distribution: unknown distribution \"lognormal\""
     "unknown_section|unknown_section.toml:9: monte_carlo.parameters: unknown key \\(did you mean \"parameter\"\\?\\)"
-    "bad_value|bad_value.toml:8: steering.rate: must be positive, found \"-2 deg/s\" \\(in case \"slow gear\"\\)")
+    "bad_value|bad_value.toml:8: steering.rate: must be positive, found \"-2 deg/s\" \\(in case \"slow gear\"\\)"
+    "index_past_end|index_past_end.toml:8: maneuvers.zigzag\\[5\\].rudder_deg: index 5 is past the end of zigzag \\(2 elements\\)"
+    "pattern_matches_nothing|pattern_matches_nothing.toml:10: monte_carlo.parameter\\[0\\].keys: the pattern \"coefficients.QQ\\*\" matches no numeric key")
   string(REPLACE "|" ";" parts "${case_regex}")
   list(GET parts 0 case)
   list(GET parts 1 regex)
