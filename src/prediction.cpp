@@ -155,6 +155,7 @@ Prediction predict(const ShipData& ship, const PredictionSpec& spec,
   if (spec.imo) {
     p.imo = run_imo(ctx, ship, location);
     for (const auto& t : p.imo->turns) note_failure("IMO turning circle", t.run.result);
+    for (const auto& r : p.imo->initial) note_failure("IMO initial turning", r.run.result);
     for (const auto& z : p.imo->zigzags) note_failure("IMO zig-zag", z.run.result);
   }
   if (p.xfit) {
@@ -182,6 +183,32 @@ Prediction predict(const ShipData& ship, const PredictionSpec& spec,
           where, lowest / units::kKnot, table_low / units::kKnot));
   }
   return p;
+}
+
+std::vector<const RunResult*> run_results(const Prediction& p) {
+  std::vector<const RunResult*> out;
+  for (const auto& t : p.turning_parameters) out.push_back(&t.run.result);
+  for (const auto& t : p.turning_circles) out.push_back(&t.run.result);
+  for (const auto& z : p.zigzags) out.push_back(&z.run.result);
+  if (p.spiral) out.push_back(&p.spiral->run.result);
+  for (const auto& r : p.pull_outs) out.push_back(&r.run.result);
+  if (p.reverse_spiral) out.push_back(&p.reverse_spiral->result);
+  if (p.imo) {
+    for (const auto& t : p.imo->turns) out.push_back(&t.run.result);
+    for (const auto& r : p.imo->initial) out.push_back(&r.run.result);
+    for (const auto& z : p.imo->zigzags) out.push_back(&z.run.result);
+  }
+  return out;
+}
+
+std::vector<std::pair<std::size_t, std::size_t>> opposite_pull_outs(const std::vector<PullOutResult>& pull_outs) {
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  for (std::size_t i = 0; i < pull_outs.size(); ++i)
+    for (std::size_t k = i + 1; k < pull_outs.size(); ++k)
+      if (pull_outs[i].run.rudder * pull_outs[k].run.rudder < 0 && pull_outs[i].run.result.ok() &&
+          pull_outs[k].run.result.ok())
+        pairs.emplace_back(i, k);
+  return pairs;
 }
 
 }  // namespace shipman

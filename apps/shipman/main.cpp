@@ -182,15 +182,12 @@ int run_predict(const PredictArgs& a) {
   }
   if (!a.reverse_spiral.empty()) {
     const auto& r = a.reverse_spiral;
-    if (r.size() != 3 || !(r[2] > 0) || std::abs(r[1] - r[0]) / r[2] > 1000)
+    if (r.size() != 3 || !(r[2] > 0) || yaw_rate_sweep_size(r[0], r[1], r[2]) > kMaxSweepRates)
       throw InputError({{"", 0, "--reverse-spiral",
                          fmt::format("expected FROM,TO,STEP in deg/s with STEP > 0 and at most 1000 steps, e.g. "
                                      "-0.6,0.6,0.05; found {}", fmt::join(r, ","))}});
     ReverseSpiralSpec reverse = spec.reverse_spiral.value_or(ReverseSpiralSpec{});
-    reverse.yaw_rates.clear();
-    const double n = std::floor(std::abs(r[1] - r[0]) / r[2] + 1e-9);
-    for (int k = 0; k <= static_cast<int>(n); ++k)
-      reverse.yaw_rates.push_back(units::rad(r[0] + (r[1] > r[0] ? 1 : -1) * k * r[2]));
+    reverse.yaw_rates = yaw_rate_sweep(r[0], r[1], r[2]);
     spec.reverse_spiral = reverse;
   }
   if (a.no_reverse_spiral) spec.reverse_spiral.reset();
@@ -209,11 +206,9 @@ int run_predict(const PredictArgs& a) {
   }();
   for (const auto& w : p.warnings) std::cerr << "shipman: warning: " << w << "\n";
   p.warnings.insert(p.warnings.begin(), file.warnings.begin(), file.warnings.end());
-  if (a.imo_only) {
-    bool failed = false;
-    for (const auto& t : p.imo->turns) failed |= !t.run.result.ok();
-    for (const auto& t : p.imo->initial) failed |= !t.run.result.ok();
-    for (const auto& z : p.imo->zigzags) failed |= !z.run.result.ok();
+  const auto results = run_results(p);
+  const bool failed = std::any_of(results.begin(), results.end(), [](const RunResult* r) { return !r->ok(); });
+  if (a.imo_only) {  // the spec held the IMO maneuvers only
     std::cout << (a.json ? imo_json(*p.imo).dump(2) + "\n"
                          : fmt::format("{}\n{}\n\n{}", p.ship.title, std::string(p.ship.title.size(), '='),
                                        imo_table(*p.imo, p.ship.display.imperial)));
@@ -275,18 +270,6 @@ int run_predict(const PredictArgs& a) {
         if (f.extension() == ".svg") std::cerr << " " << f.stem().string();
       std::cerr << "\n";
     }
-  }
-  bool failed = false;
-  for (const auto& t : p.turning_parameters) failed |= !t.run.result.ok();
-  for (const auto& t : p.turning_circles) failed |= !t.run.result.ok();
-  for (const auto& z : p.zigzags) failed |= !z.run.result.ok();
-  if (p.spiral) failed |= !p.spiral->run.result.ok();
-  for (const auto& r : p.pull_outs) failed |= !r.run.result.ok();
-  if (p.reverse_spiral) failed |= !p.reverse_spiral->result.ok();
-  if (p.imo) {
-    for (const auto& t : p.imo->turns) failed |= !t.run.result.ok();
-    for (const auto& t : p.imo->initial) failed |= !t.run.result.ok();
-    for (const auto& z : p.imo->zigzags) failed |= !z.run.result.ok();
   }
   if (failed) {
     std::cerr << "shipman: some maneuvers failed (see the warnings above); their results are marked failed\n";

@@ -109,6 +109,14 @@ struct Prediction {
 /// and 20/20 zig-zags started to either side; stopping is not assessed (no astern model).
 ImoResult run_imo(const ManeuverContext& ctx, const ShipData& ship, EventLocation location);
 
+/// How every simulation of the prediction ended, in report order: the turning-parameter
+/// table, turning circles, zig-zags, spiral, pull-outs, reverse spiral, IMO maneuvers.
+std::vector<const RunResult*> run_results(const Prediction& p);
+
+/// The pairs (i, k), i < k, of pull-outs from opposite sides that both completed, in
+/// order: each gives a stable/unstable verdict (pull_out_stable).
+std::vector<std::pair<std::size_t, std::size_t>> opposite_pull_outs(const std::vector<PullOutResult>& pull_outs);
+
 /// Fits X coefficients (when the ship has propulsion data), computes the stability, and
 /// runs every maneuver of `spec`. A maneuver whose simulation diverges is kept with its
 /// failed RunResult and a warning; the others still complete. Throws InputError when the

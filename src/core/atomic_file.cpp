@@ -50,15 +50,13 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
   }
 }
 
-static_assert(sizeof(sigset_t) <= sizeof(unsigned long long[16]), "DeferredSignals::saved_ too small");
-
 DeferredSignals::DeferredSignals() {
   sigset_t block;
   sigemptyset(&block);
   for (int s : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) sigaddset(&block, s);
-  pthread_sigmask(SIG_BLOCK, &block, reinterpret_cast<sigset_t*>(saved_));
+  pthread_sigmask(SIG_BLOCK, &block, &saved_);
 }
 
-DeferredSignals::~DeferredSignals() { pthread_sigmask(SIG_SETMASK, reinterpret_cast<sigset_t*>(saved_), nullptr); }
+DeferredSignals::~DeferredSignals() { pthread_sigmask(SIG_SETMASK, &saved_, nullptr); }
 
 }  // namespace shipman

@@ -287,14 +287,10 @@ ordered_json results_json(const Prediction& p) {
     }
     j["pull_outs"] = pulls;
     // The verdict of the first turn to port and turn to starboard that both completed.
-    ordered_json verdict = nullptr;
-    for (std::size_t i = 0; i < p.pull_outs.size() && verdict.is_null(); ++i)
-      for (std::size_t k = i + 1; k < p.pull_outs.size() && verdict.is_null(); ++k) {
-        const PullOutResult &a = p.pull_outs[i], &b = p.pull_outs[k];
-        if (a.run.rudder * b.run.rudder < 0 && a.run.result.ok() && b.run.result.ok())
-          verdict = pull_out_stable(a.measures, b.measures);
-      }
-    j["pull_out_stable"] = verdict;
+    const auto pairs = opposite_pull_outs(p.pull_outs);
+    j["pull_out_stable"] = pairs.empty() ? ordered_json(nullptr)
+                                         : ordered_json(pull_out_stable(p.pull_outs[pairs[0].first].measures,
+                                                                        p.pull_outs[pairs[0].second].measures));
   }
   if (p.reverse_spiral) {
     ordered_json points = ordered_json::array();

@@ -591,13 +591,12 @@ ShipFile parse(const toml::table& root, Diagnostics& d) {
       if (step && !(*step > 0))
         d.error(rs.key_line("step_deg_s"), rs.key("step_deg_s"), fmt::format("must be positive, found {}", *step));
       else if (from && to && step) {
-        const double n = std::floor(std::abs(*to - *from) / *step + 1e-9);
-        if (n > 1000)
+        const std::size_t n = yaw_rate_sweep_size(*from, *to, *step);
+        if (n > kMaxSweepRates)
           d.error(rs.key_line("step_deg_s"), rs.key("step_deg_s"),
-                  fmt::format("{} yaw rates from {} to {} deg/s; at most 1001 are run", n + 1, *from, *to));
+                  fmt::format("{} yaw rates from {} to {} deg/s; at most {} are run", n, *from, *to, kMaxSweepRates));
         else
-          for (int k = 0; k <= static_cast<int>(n); ++k)
-            reverse.yaw_rates.push_back(units::rad(*from + (*to > *from ? 1 : -1) * k * *step));
+          reverse.yaw_rates = yaw_rate_sweep(*from, *to, *step);
       }
       if (auto m = rs.number("max_time_s", false)) {
         if (!(*m > 0)) d.error(rs.key_line("max_time_s"), rs.key("max_time_s"), fmt::format("must be positive, found {}", *m));

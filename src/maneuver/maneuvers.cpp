@@ -48,6 +48,24 @@ ZigzagRun run_zigzag(const ManeuverContext& ctx, const ZigzagSpec& spec) {
   return run;
 }
 
+namespace {
+
+/// The spiral's steadiness test (docs/maneuvers.md), for a rudder arriving at `arrival`:
+/// from one window after the arrival, the yaw rate and the speed changed by less than the
+/// tolerances over the last window.
+StopCondition steady_turn(const SpiralSpec& spec, double arrival) {
+  const double settled_from = arrival + spec.steady_window;
+  return [settled_from, window = spec.steady_window, r_tol = spec.yaw_rate_tolerance,
+          u_tol = spec.speed_tolerance](const Trajectory& tr) {
+    const Sample& now = tr.back();
+    if (now.t < settled_from - 1e-9) return false;
+    const State before = tr.at(now.t - window);
+    return std::abs(now.x.r - before.r) < r_tol && std::abs(now.x.speed() - before.speed()) < u_tol;
+  };
+}
+
+}  // namespace
+
 std::string spiral_spec_problem(const SpiralSpec& spec) {
   for (std::size_t i = 0; i < 3; ++i) {
     const double from = spec.dsm[i], to = spec.dsm[i + 1], step = spec.dsmd[i];
@@ -84,14 +102,7 @@ SpiralRun run_spiral(const ManeuverContext& ctx, const SpiralSpec& spec) {
     SpiralStepRun step;
     step.rudder = rudder;
     step.t_start = sim.time();
-    const double settled_from = sim.rudder().arrival_time() + spec.steady_window;
-    const StopCondition steady = [&](const Trajectory& tr) {
-      const Sample& now = tr.back();
-      if (now.t < settled_from - 1e-9) return false;
-      const State before = tr.at(now.t - spec.steady_window);
-      return std::abs(now.x.r - before.r) < spec.yaw_rate_tolerance &&
-             std::abs(now.x.speed() - before.speed()) < spec.speed_tolerance;
-    };
+    const StopCondition steady = steady_turn(spec, sim.rudder().arrival_time());
     const double limit = step.t_start + spec.max_step_time.value_or(spec.step_time_cap);
     run.result = sim.run_until(limit, {}, steady);
     step.t_end = sim.time();
@@ -110,15 +121,7 @@ PullOutRun run_pull_out(const ManeuverContext& ctx, double rudder, double turn_t
   sim.order_rudder(rudder);
   PullOutRun run;
   run.rudder = rudder;
-  const double settled_from = sim.rudder().arrival_time() + steady.steady_window;
-  const StopCondition is_steady = [&](const Trajectory& tr) {
-    const Sample& now = tr.back();
-    if (now.t < settled_from) return false;
-    const State before = tr.at(now.t - steady.steady_window);
-    return std::abs(now.x.r - before.r) < steady.yaw_rate_tolerance &&
-           std::abs(now.x.speed() - before.speed()) < steady.speed_tolerance;
-  };
-  run.result = sim.run_until(turn_time, {}, is_steady);
+  run.result = sim.run_until(turn_time, {}, steady_turn(steady, sim.rudder().arrival_time()));
   if (run.result.ok()) {
     sim.order_rudder(ctx.initial_rudder);
     run.t_release = sim.time();
@@ -182,6 +185,18 @@ ReverseSpiralRun run_reverse_spiral(const ManeuverContext& ctx, const ReverseSpi
   }
   run.trajectory = sim.take_trajectory();
   return run;
+}
+
+std::size_t yaw_rate_sweep_size(double from, double to, double step) {
+  return static_cast<std::size_t>(std::floor(std::abs(to - from) / step + 1e-9)) + 1;
+}
+
+std::vector<double> yaw_rate_sweep(double from, double to, double step) {
+  std::vector<double> rates;
+  const std::size_t n = yaw_rate_sweep_size(from, to, step);
+  for (std::size_t k = 0; k < n; ++k)
+    rates.push_back(units::rad(from + (to > from ? 1 : -1) * static_cast<double>(k) * step));
+  return rates;
 }
 
 }  // namespace shipman

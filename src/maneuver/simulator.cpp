@@ -25,13 +25,8 @@ void Simulator::reset(const State& x0, double rudder0) {
 void Simulator::order_rudder(double command) { rudder_.order(t_, command); }
 
 void Simulator::record() {
-  Sample s;
-  s.t = t_;
-  s.x = x_;
-  s.rudder = rudder_.angle(t_);
-  s.rudder_rate = rudder_.rate(t_);
-  s.xdot = model_.rates(x_.vector(), s.rudder);
-  trajectory_.push(s);
+  const StateVector r = model_.rates(x_.vector(), rudder_.angle(t_));
+  record({r[0], r[1], r[2]}, {r[3], r[4], r[5]});
 }
 
 void Simulator::record(const std::array<double, 3>& a, const std::array<double, 3>& p) {

@@ -484,17 +484,15 @@ std::string html_report(const Prediction& p, const std::vector<HtmlPlot>& plots)
     page.table({th("rudder angle", "deg"), th("released at", "s"), th("yaw rate at release", "deg/s"),
                 th("residual yaw rate", "deg/s"), th("run after release", "s"), th("run")},
                rows);
-    for (std::size_t i = 0; i < p.pull_outs.size(); ++i)
-      for (std::size_t k = i + 1; k < p.pull_outs.size(); ++k) {
-        const auto &a = p.pull_outs[i], &b = p.pull_outs[k];
-        if (a.run.rudder * b.run.rudder >= 0 || !a.run.result.ok() || !b.run.result.ok()) continue;
-        const bool stable = pull_out_stable(a.measures, b.measures);
-        page.line(fmt::format("<p>{:g}°/{:g}°: the residual rates differ by {} deg/s — <span class=\"{}\">{}</span>.</p>",
-                              std::round(deg(a.run.rudder) * 10) / 10, std::round(deg(b.run.rudder) * 10) / 10,
-                              num(deg(std::abs(a.measures.residual_yaw_rate - b.measures.residual_yaw_rate)), 4),
-                              stable ? "pass" : "fail",
-                              stable ? "directionally stable" : "directionally unstable (the ship keeps turning)"));
-      }
+    for (const auto& [i, k] : opposite_pull_outs(p.pull_outs)) {
+      const auto &a = p.pull_outs[i], &b = p.pull_outs[k];
+      const bool stable = pull_out_stable(a.measures, b.measures);
+      page.line(fmt::format("<p>{:g}°/{:g}°: the residual rates differ by {} deg/s — <span class=\"{}\">{}</span>.</p>",
+                            std::round(deg(a.run.rudder) * 10) / 10, std::round(deg(b.run.rudder) * 10) / 10,
+                            num(deg(std::abs(a.measures.residual_yaw_rate - b.measures.residual_yaw_rate)), 4),
+                            stable ? "pass" : "fail",
+                            stable ? "directionally stable" : "directionally unstable (the ship keeps turning)"));
+    }
     figures(page, plots, "pull_out", placed);
     page.line("</section>");
   }

@@ -431,18 +431,16 @@ std::string text_report(const Prediction& p) {
                  (r.run.result.ok() ? "" : "  FAILED: " + r.run.result.message));
     }
     // A verdict when there is a turn to each side.
-    for (std::size_t i = 0; i < p.pull_outs.size(); ++i)
-      for (std::size_t k = i + 1; k < p.pull_outs.size(); ++k) {
-        const auto &a = p.pull_outs[i], &b = p.pull_outs[k];
-        if (a.run.rudder * b.run.rudder >= 0 || !a.run.result.ok() || !b.run.result.ok()) continue;
-        const double diff = deg(std::abs(a.measures.residual_yaw_rate - b.measures.residual_yaw_rate));
-        pages.line("");
-        pages.line(pull_out_stable(a.measures, b.measures)
-                       ? fmt::format("{:.1f}/{:.1f} DEG: RESIDUAL RATES DIFFER BY {:.4f} DEG/SEC - DIRECTIONALLY STABLE",
-                                     deg(a.run.rudder), deg(b.run.rudder), diff)
-                       : fmt::format("{:.1f}/{:.1f} DEG: RESIDUAL RATES DIFFER BY {:.4f} DEG/SEC - DIRECTIONALLY UNSTABLE "
-                                     "(THE SHIP KEEPS TURNING)", deg(a.run.rudder), deg(b.run.rudder), diff));
-      }
+    for (const auto& [i, k] : opposite_pull_outs(p.pull_outs)) {
+      const auto &a = p.pull_outs[i], &b = p.pull_outs[k];
+      const double diff = deg(std::abs(a.measures.residual_yaw_rate - b.measures.residual_yaw_rate));
+      pages.line("");
+      pages.line(pull_out_stable(a.measures, b.measures)
+                     ? fmt::format("{:.1f}/{:.1f} DEG: RESIDUAL RATES DIFFER BY {:.4f} DEG/SEC - DIRECTIONALLY STABLE",
+                                   deg(a.run.rudder), deg(b.run.rudder), diff)
+                     : fmt::format("{:.1f}/{:.1f} DEG: RESIDUAL RATES DIFFER BY {:.4f} DEG/SEC - DIRECTIONALLY UNSTABLE "
+                                   "(THE SHIP KEEPS TURNING)", deg(a.run.rudder), deg(b.run.rudder), diff));
+    }
   }
 
   // Reverse spiral

@@ -49,20 +49,8 @@ CaseResult run_case(const Study& study, const StudyCase& c, const StudyRunOption
     return r;
   }
   std::vector<std::string> failures;
-  auto note = [&](const RunResult& run) {
-    if (!run.ok()) failures.push_back(run.message);
-  };
-  for (const auto& t : p.turning_parameters) note(t.run.result);
-  for (const auto& t : p.turning_circles) note(t.run.result);
-  for (const auto& z : p.zigzags) note(z.run.result);
-  if (p.spiral) note(p.spiral->run.result);
-  for (const auto& o : p.pull_outs) note(o.run.result);
-  if (p.reverse_spiral) note(p.reverse_spiral->result);
-  if (p.imo) {
-    for (const auto& t : p.imo->turns) note(t.run.result);
-    for (const auto& t : p.imo->initial) note(t.run.result);
-    for (const auto& z : p.imo->zigzags) note(z.run.result);
-  }
+  for (const RunResult* run : run_results(p))
+    if (!run->ok()) failures.push_back(run->message);
   // The prediction's warnings name each failed maneuver; use them as the reason.
   if (!failures.empty()) {
     r.status = "failed";

@@ -1,4 +1,5 @@
 #pragma once
+#include <csignal>
 #include <filesystem>
 #include <string_view>
 
@@ -21,7 +22,7 @@ class DeferredSignals {
   DeferredSignals& operator=(const DeferredSignals&) = delete;
 
  private:
-  unsigned long long saved_[16];  // the previous signal mask (a sigset_t)
+  sigset_t saved_;  // the signal mask before
 };
 
 }  // namespace shipman

@@ -126,4 +126,11 @@ struct ReverseSpiralRun {
 };
 ReverseSpiralRun run_reverse_spiral(const ManeuverContext& ctx, const ReverseSpiralSpec& spec);
 
+/// The commanded yaw rates of a sweep from `from` to `to` in steps of `step` > 0 (all in
+/// deg/s; `to` included when `step` divides the range to 1e-9): how many there are, and
+/// the rates themselves in rad/s, in order. At most kMaxSweepRates are run.
+std::size_t yaw_rate_sweep_size(double from, double to, double step);
+std::vector<double> yaw_rate_sweep(double from, double to, double step);
+inline constexpr std::size_t kMaxSweepRates = 1001;
+
 }  // namespace shipman
