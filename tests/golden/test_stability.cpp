@@ -74,6 +74,31 @@ TEST(GoldenStability, Table4VariantsCriterion) {
   }
 }
 
+TEST(GoldenShipFile, BundledHy5MarinerCarriesTheReferenceSet) {
+  // reference/mariner_hy5.csv and mariner_hy5_ship.csv: every coefficient (X ones given,
+  // not fitted), and the particulars, exactly as typed into data/ships/mariner-hy5.toml.
+  const ShipFile f = load_ship_file(std::string(SHIPMAN_SOURCE_DIR) + "/data/ships/mariner-hy5.toml");
+  std::size_t compared = 0;
+  for (const auto& row : reference_table("mariner_hy5.csv")) {
+    const std::string name = row.at("name");
+    const auto coef = coefficient_from_name(name);
+    ASSERT_TRUE(coef) << "mariner_hy5.csv names an unknown coefficient " << name;
+    EXPECT_NEAR(f.ship.coefficients[*coef], num(row, "value_1e5") * 1e-5, 1e-12) << "mariner_hy5.csv " << name;
+    ++compared;
+  }
+  EXPECT_EQ(compared, 45u);
+  std::map<std::string, Row> ship;
+  for (const auto& row : reference_table("mariner_hy5_ship.csv")) ship[row.at("key")] = row;
+  EXPECT_NEAR(f.ship.particulars.length_between_perpendiculars, num(ship.at("length_between_perpendiculars"), "value"), 1e-9);
+  EXPECT_NEAR(f.ship.approach_speed, num(ship.at("approach_speed"), "value"), 1e-9);
+  EXPECT_NEAR(units::deg(f.ship.steering.max_angle), num(ship.at("rudder_limit"), "value"), 1e-9);
+  EXPECT_NEAR(units::deg(f.ship.steering.rate), num(ship.at("rudder_rate"), "value"), 1e-9);
+  EXPECT_NEAR(*f.ship.iz_prime, num(ship.at("iz_prime"), "value") * 1e-5, 1e-12);
+  EXPECT_EQ(f.ship.steering.model, SteeringModel::Servo);
+  EXPECT_EQ(f.ship.scaling, SpeedScaling::TotalSpeed);
+  EXPECT_FALSE(f.ship.propulsion) << "mariner_hy5_ship.csv: given X coefficients, no propeller fit";
+}
+
 TEST(GoldenShipFile, BundledMarinerCarriesTheReportsInputData) {
   const ShipFile f = load_ship_file(mariner_path());
   for (const auto& row : reference_table("mariner_coefficients.csv")) {
