@@ -1,12 +1,20 @@
 // Benchmarks of the engine (issue 6; figures and flop counts in bench/README.md):
 //   (a) one evaluation of the model's right-hand side,
 //   (b) one integrator step, classic Euler and adaptive Dormand-Prince,
-//   (c) the complete 1965 MARINER standard set, classic and adaptive.
+//   (c) the complete 1965 MARINER standard set, classic and adaptive, and the writing of
+//       its longest output, the classic spiral's history CSV.
 
 #include <benchmark/benchmark.h>
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
 
+#include "shipman/core/atomic_file.hpp"
 #include "shipman/integrate/classic_euler.hpp"
 #include "shipman/integrate/dopri5.hpp"
+#include "shipman/io/history_csv.hpp"
 #include "shipman/io/ship_file.hpp"
 #include "shipman/model/abkowitz.hpp"
 #include "shipman/prediction.hpp"
@@ -109,5 +117,43 @@ void BM_StandardSet(benchmark::State& state, bool classic) {
 }
 BENCHMARK_CAPTURE(BM_StandardSet, classic, true)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_StandardSet, adaptive, false)->Unit(benchmark::kMillisecond);
+
+/// The classic 1965 spiral's history (34 000 samples), computed once.
+const Trajectory& classic_spiral_history() {
+  static const Prediction p = predict(mariner_file().ship, standard_1965_only(), classic_1965_options());
+  return p.spiral->run.trajectory;
+}
+
+/// Formatting spiral.csv: ten numbers a row in their shortest round-trip form.
+void BM_SpiralHistoryCsv(benchmark::State& state) {
+  const Trajectory& history = classic_spiral_history();
+  for (auto _ : state) {
+    std::string text = history_csv(history);
+    benchmark::DoNotOptimize(text);
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(history.size()));  // rows
+}
+BENCHMARK(BM_SpiralHistoryCsv)->Unit(benchmark::kMillisecond);
+
+/// Writing spiral.csv as the CLI does: rendered in pieces on N threads into a temporary
+/// file, then renamed (OutputFiles).
+void BM_WriteSpiralCsv(benchmark::State& state) {
+  const Trajectory& history = classic_spiral_history();
+  std::string dir = (std::filesystem::temp_directory_path() / "shipman-bench-XXXXXX").string();
+  if (!::mkdtemp(dir.data())) {
+    state.SkipWithError("mkdtemp failed");
+    return;
+  }
+  const std::vector<std::pair<std::filesystem::path, PiecewiseContent>> files{
+      {std::filesystem::path(dir) / "spiral.csv", history_csv_pieces(history)}};
+  for (auto _ : state) {
+    OutputFiles out;
+    out.add(files, static_cast<unsigned>(state.range(0)));
+    out.commit();
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(history.size()));
+  std::filesystem::remove_all(dir);
+}
+BENCHMARK(BM_WriteSpiralCsv)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

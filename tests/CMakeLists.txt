@@ -7,6 +7,7 @@ add_executable(shipman_tests
   unit/test_integrators.cpp
   unit/test_analysis.cpp
   unit/test_imo.cpp
+  unit/test_output_files.cpp
   golden/test_xfit.cpp
   golden/test_stability.cpp
   golden/test_turning.cpp

@@ -9,9 +9,11 @@
 #include <fmt/format.h>
 #include <iostream>
 #include <sstream>
+#include <thread>
 
 #include "shipman/core/atomic_file.hpp"
 #include "shipman/core/errors.hpp"
+#include "shipman/core/large_blocks.hpp"
 #include "shipman/core/units.hpp"
 #include "shipman/io/history_csv.hpp"
 #include "shipman/io/results_json.hpp"
@@ -225,33 +227,40 @@ int run_predict(const PredictArgs& a) {
     std::error_code ec;
     fs::create_directories(dir, ec);
     if (ec) throw OutputError(fmt::format("cannot create output directory {}: {}", dir.string(), ec.message()));
-    // Everything is rendered before the first file is written; each file is atomic.
-    std::vector<std::pair<fs::path, std::string>> files;
-    auto add = [&](std::string name, std::string content) {
+    // The text outputs are one OutputFiles set: rendered in pieces on up to 4 threads,
+    // written to temporary files, and renamed over the previous ones once all are written.
+    std::vector<std::pair<fs::path, PiecewiseContent>> files;
+    auto add = [&](std::string name, PiecewiseContent content) {
       // Two maneuvers with the same name (the same zig-zag twice) get _2, _3, ...
       const auto stem = fs::path(name).stem().string(), ext = fs::path(name).extension().string();
       for (int k = 2; std::any_of(files.begin(), files.end(), [&](const auto& f) { return f.first == dir / name; }); ++k)
         name = fmt::format("{}_{}{}", stem, k, ext);
       files.emplace_back(dir / name, std::move(content));
     };
-    add("report.txt", report);
-    add("results.json", json.dump(1) + "\n");
+    auto whole = [](std::function<void(std::string&)> render) {
+      return PiecewiseContent{1, [render](std::size_t, std::string& text) { render(text); }};
+    };
+    add("report.txt", whole([&](std::string& text) { text += report; }));
+    add("results.json", whole([&](std::string& text) { text += json.dump(1) + "\n"; }));
     for (const auto& t : p.turning_circles)
-      add(fmt::format("turning_{}.csv", angle_tag(t.run.command)), history_csv(t.run.trajectory));
+      add(fmt::format("turning_{}.csv", angle_tag(t.run.command)), history_csv_pieces(t.run.trajectory));
     for (const auto& z : p.zigzags)
       add(fmt::format("zigzag_{:g}_{:g}_{}.csv", std::round(units::deg(z.run.spec.rudder) * 1e6) / 1e6,
                       std::round(units::deg(z.run.spec.heading) * 1e6) / 1e6,
                       z.run.spec.first_side < 0 ? "starboard" : "port"),
-          history_csv(z.run.trajectory));
-    if (p.spiral) add("spiral.csv", history_csv(p.spiral->run.trajectory));
-    for (const auto& r : p.pull_outs) add(fmt::format("pull_out_{}.csv", angle_tag(r.run.rudder)), history_csv(r.run.trajectory));
-    if (p.reverse_spiral) add("reverse_spiral.csv", history_csv(p.reverse_spiral->trajectory));
+          history_csv_pieces(z.run.trajectory));
+    if (p.spiral) add("spiral.csv", history_csv_pieces(p.spiral->run.trajectory));
+    for (const auto& r : p.pull_outs)
+      add(fmt::format("pull_out_{}.csv", angle_tag(r.run.rudder)), history_csv_pieces(r.run.trajectory));
+    if (p.reverse_spiral) add("reverse_spiral.csv", history_csv_pieces(p.reverse_spiral->trajectory));
     std::vector<fs::path> drawn;
     {
       // An interrupt while writing takes effect after the last rename: DIR holds either
       // the previous outputs or this run's, never a mix.
       const DeferredSignals defer;
-      for (const auto& [path, content] : files) write_file_atomically(path, content);
+      OutputFiles outputs;
+      outputs.add(files, std::clamp(std::thread::hardware_concurrency(), 1u, 4u));
+      outputs.commit();
       // The plots and report.html come after the text outputs: a plotting failure (a
       // PLplot driver missing, say) leaves those written and complete (docs/plots.md).
       try {
@@ -313,6 +322,7 @@ static const CLI::Validator kToleranceRange(
     "1e-14..1e-2");
 
 int main(int argc, char** argv) {
+  shipman::back_heap_with_huge_pages();  // a short run spends less in page faults (bench/README.md)
   CLI::App app{"shipman - prediction of the standard maneuvers of surface ships\n"
                "(turning circle, zig-zag, spiral) from the nonlinear Abkowitz model;\n"
                "the successor of DTMB program XPMC (Strom-Tejsen, 1965)."};

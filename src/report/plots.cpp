@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fcntl.h>
 #include <fmt/format.h>
 #include <fstream>
 #include <limits>
@@ -1141,14 +1140,6 @@ std::string read_file(const fs::path& file) {
   return s.str();
 }
 
-void fsync_file(const fs::path& file) {
-  const int fd = ::open(file.c_str(), O_RDONLY);
-  if (fd >= 0) {
-    ::fsync(fd);
-    ::close(fd);
-  }
-}
-
 }  // namespace
 
 void check_plot_drivers(const std::vector<PlotFormat>& formats) {
@@ -1173,8 +1164,7 @@ void write_figure(const Figure& figure, const fs::path& dir, const std::vector<P
         fs::remove(tmp, ec);
         write_file_atomically(target, svg);
       } else {
-        fsync_file(tmp);
-        fs::rename(tmp, target);
+        fs::rename(tmp, target);  // not forced to disk: as for every output (core/atomic_file.hpp)
       }
     } catch (const fs::filesystem_error& e) {
       fs::remove(tmp, ec);

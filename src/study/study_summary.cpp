@@ -509,10 +509,12 @@ std::vector<std::filesystem::path> write_study_summary(const StudyResults& r, co
     if (r.kind == "monte_carlo") files.emplace_back(dir / "statistics.csv", statistics_csv(r));
   }
   std::vector<std::filesystem::path> written;
+  OutputFiles outputs;  // they replace the previous summary together, or not at all
   for (const auto& [path, content] : files) {
-    write_file_atomically(path, content);
+    outputs.add(path, content);
     written.push_back(path);
   }
+  outputs.commit();
   return written;
 }
 

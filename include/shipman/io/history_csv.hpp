@@ -1,14 +1,22 @@
 #pragma once
 /// CSV time histories at the integrator's resolution; headers carry units.
 
+#include <cstddef>
 #include <string>
 
+#include "shipman/core/atomic_file.hpp"
 #include "shipman/core/state.hpp"
 
 namespace shipman {
 
-/// Columns: t [s], rudder [deg], advance [m], transfer [m], speed [kn], heading [deg],
-/// yaw rate [deg/s], drift [deg], u [m/s], v [m/s]. Full double precision.
+/// The history as a CSV text. Columns: t [s], rudder [deg], advance [m], transfer [m],
+/// speed [kn], heading [deg], yaw rate [deg/s], drift [deg], u [m/s], v [m/s]; every
+/// number in its shortest round-trip form.
 std::string history_csv(const Trajectory& trajectory);
+
+/// The same text in pieces of 1024 rows (the header with the first), to be rendered in
+/// parallel and written in order (OutputFiles): a classic spiral's 34 000 rows take about
+/// 20 ms to format. `trajectory` must outlive the content.
+PiecewiseContent history_csv_pieces(const Trajectory& trajectory);
 
 }  // namespace shipman

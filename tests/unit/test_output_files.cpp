@@ -1,0 +1,238 @@
+// Output files (core/atomic_file.hpp), the history CSV's pieces (io/history_csv.hpp) and
+// the large-block allocator (core/large_blocks.hpp).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "shipman/core/atomic_file.hpp"
+#include "shipman/core/errors.hpp"
+#include "shipman/core/large_blocks.hpp"
+#include "shipman/io/history_csv.hpp"
+
+namespace fs = std::filesystem;
+using namespace shipman;
+
+namespace {
+
+class TempDir {
+ public:
+  TempDir() {
+    std::string tmpl = (fs::temp_directory_path() / "shipman-test-XXXXXX").string();
+    if (!::mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp failed");
+    path_ = tmpl;
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::permissions(path_, fs::perms::owner_all, fs::perm_options::add, ec);
+    fs::remove_all(path_, ec);
+  }
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::vector<std::string> entries(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+/// A content of `pieces` pieces, piece k being "<name>:k\n".
+PiecewiseContent numbered(const std::string& name, std::size_t pieces) {
+  return {pieces, [name](std::size_t k, std::string& text) { text += name + ":" + std::to_string(k) + "\n"; }};
+}
+
+std::string numbered_text(const std::string& name, std::size_t pieces) {
+  std::string text;
+  for (std::size_t k = 0; k < pieces; ++k) text += name + ":" + std::to_string(k) + "\n";
+  return text;
+}
+
+Trajectory sample_trajectory(std::size_t n) {
+  Trajectory t;
+  for (std::size_t i = 0; i < n; ++i) {
+    Sample s;
+    s.t = 0.5 * static_cast<double>(i);
+    s.x.u = 7.7 - 1e-4 * static_cast<double>(i);
+    s.x.v = 0.01 * std::sin(0.01 * static_cast<double>(i));
+    s.x.r = 1e-3 * std::cos(0.02 * static_cast<double>(i));
+    s.x.psi = 1e-3 * static_cast<double>(i);
+    s.x.x0 = 3.9 * static_cast<double>(i);
+    s.x.y0 = -0.2 * static_cast<double>(i);
+    s.rudder = 0.61;
+    t.push(s);
+  }
+  return t;
+}
+
+}  // namespace
+
+TEST(OutputFiles, PiecesAreWrittenInOrderWhateverTheThreads) {
+  for (unsigned threads : {0u, 1u, 2u, 3u, 8u}) {
+    TempDir dir;
+    OutputFiles out;
+    std::vector<std::pair<fs::path, PiecewiseContent>> files{
+        {dir.path() / "a.txt", numbered("a", 1)},
+        {dir.path() / "b.txt", numbered("b", 257)},  // more pieces than slots, many times over
+        {dir.path() / "empty.txt", numbered("e", 0)},
+        {dir.path() / "c.txt", numbered("c", 3)}};
+    out.add(files, threads);
+    EXPECT_EQ(entries(dir.path()).size(), 4u) << "the temporaries, before commit";
+    out.commit();
+    EXPECT_EQ(entries(dir.path()), (std::vector<std::string>{"a.txt", "b.txt", "c.txt", "empty.txt"}));
+    EXPECT_EQ(read(dir.path() / "a.txt"), numbered_text("a", 1)) << threads << " threads";
+    EXPECT_EQ(read(dir.path() / "b.txt"), numbered_text("b", 257)) << threads << " threads";
+    EXPECT_EQ(read(dir.path() / "c.txt"), numbered_text("c", 3)) << threads << " threads";
+    EXPECT_EQ(read(dir.path() / "empty.txt"), "");
+    EXPECT_EQ(fs::status(dir.path() / "b.txt").permissions() & fs::perms::all,
+              fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read | fs::perms::others_read);
+  }
+}
+
+TEST(OutputFiles, NothingIsReplacedBeforeCommitAndAnUncommittedSetLeavesNoTrace) {
+  TempDir dir;
+  write_file_atomically(dir.path() / "report.txt", "previous\n");
+  {
+    OutputFiles out;
+    out.add(dir.path() / "report.txt", "new\n");
+    out.add({{dir.path() / "spiral.csv", numbered("s", 10)}}, 2);
+    EXPECT_EQ(read(dir.path() / "report.txt"), "previous\n");
+  }  // destroyed uncommitted: a failed run
+  EXPECT_EQ(entries(dir.path()), std::vector<std::string>{"report.txt"});
+  EXPECT_EQ(read(dir.path() / "report.txt"), "previous\n");
+}
+
+TEST(OutputFiles, ARendererThatThrowsFailsTheWholeSet) {
+  for (unsigned threads : {0u, 1u, 2u}) {
+    TempDir dir;
+    write_file_atomically(dir.path() / "a.txt", "previous\n");
+    OutputFiles out;
+    PiecewiseContent failing{100, [](std::size_t k, std::string& text) {
+                               if (k == 37) throw std::runtime_error("piece 37 failed");
+                               text += "x";
+                             }};
+    std::vector<std::pair<fs::path, PiecewiseContent>> files{{dir.path() / "a.txt", numbered("a", 5)},
+                                                             {dir.path() / "b.txt", failing}};
+    try {
+      out.add(files, threads);
+      FAIL() << "expected the renderer's exception";
+    } catch (const std::runtime_error& e) {
+      EXPECT_STREQ(e.what(), "piece 37 failed");
+    }
+    EXPECT_EQ(entries(dir.path()), std::vector<std::string>{"a.txt"}) << "no temporary left";
+    EXPECT_EQ(read(dir.path() / "a.txt"), "previous\n");
+  }
+}
+
+TEST(OutputFiles, AFileThatCannotBeCreatedIsNamedAndTheOthersAreRemoved) {
+  TempDir dir;
+  OutputFiles out;
+  out.add(dir.path() / "first.txt", "1\n");
+  const fs::path second = dir.path() / "missing" / "second.txt";  // (root writes into read-only ones)
+  try {
+    out.add(second, "2\n");
+    FAIL() << "expected OutputError";
+  } catch (const OutputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot write " + second.string() + ": create: No such file or directory"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_TRUE(entries(dir.path()).empty()) << "first.txt's temporary is removed";
+}
+
+TEST(OutputFiles, ACommitThatCannotRenameSaysSo) {
+  TempDir dir;
+  fs::create_directory(dir.path() / "report.txt");  // a directory where the file should go
+  fs::create_directory(dir.path() / "report.txt" / "inside");
+  OutputFiles out;
+  out.add(dir.path() / "report.txt", "text\n");
+  try {
+    out.commit();
+    FAIL() << "expected OutputError";
+  } catch (const OutputError& e) {
+    EXPECT_NE(std::string(e.what()).find("report.txt: rename: "), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(entries(dir.path()), std::vector<std::string>{"report.txt"}) << "no temporary left";
+}
+
+TEST(HistoryCsv, ThePiecesMakeTheWholeText) {
+  for (std::size_t rows : {std::size_t{0}, std::size_t{1}, std::size_t{1023}, std::size_t{1024}, std::size_t{1025},
+                           std::size_t{5000}}) {
+    const Trajectory t = sample_trajectory(rows);
+    const std::string whole = history_csv(t);
+    const PiecewiseContent content = history_csv_pieces(t);
+    std::string joined;
+    for (std::size_t k = 0; k < content.pieces; ++k) content.render(k, joined);
+    EXPECT_EQ(joined, whole) << rows << " rows";
+    EXPECT_EQ(static_cast<std::size_t>(std::count(whole.begin(), whole.end(), '\n')), rows + 1) << "header + rows";
+  }
+  EXPECT_EQ(history_csv(sample_trajectory(1)).substr(0, 6), "t [s],");
+}
+
+TEST(LargeBlocks, PooledBlocksAreReusedAndHoldTheirContents) {
+  constexpr std::size_t kBytes = 100 * 1024;  // the 128 KiB class
+  auto* a = static_cast<unsigned char*>(allocate_large_block(kBytes));
+  std::memset(a, 0xA5, kBytes);
+  auto* b = static_cast<unsigned char*>(allocate_large_block(kBytes));
+  EXPECT_NE(a, b);
+  EXPECT_TRUE(a + kBytes <= b || b + kBytes <= a) << "blocks do not overlap";
+  std::memset(b, 0x5A, kBytes);
+  EXPECT_EQ(a[0], 0xA5);
+  EXPECT_EQ(a[kBytes - 1], 0xA5);
+  free_large_block(a, kBytes);
+  void* c = allocate_large_block(120 * 1024);  // same class: the freed block comes back
+#if !defined(__SANITIZE_ADDRESS__)  // under AddressSanitizer every block is operator new's
+  EXPECT_EQ(c, a);
+#endif
+  free_large_block(c, 120 * 1024);
+  free_large_block(b, kBytes);
+  // Small and very large blocks, and a vector growing through every class.
+  void* small = allocate_large_block(100);
+  free_large_block(small, 100);
+  auto* huge = static_cast<unsigned char*>(allocate_large_block(5 << 20));
+#if !defined(__SANITIZE_ADDRESS__)
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(huge) % (2 << 20), 0u) << "2 MiB-aligned";
+#endif
+  huge[(5 << 20) - 1] = 1;
+  free_large_block(huge, 5 << 20);
+  std::vector<double, LargeBlockAllocator<double>> v;
+  for (int i = 0; i < 400000; ++i) v.push_back(i);
+  double sum = 0;
+  for (double x : v) sum += x;
+  EXPECT_EQ(sum, 399999.0 * 400000.0 / 2);
+}
+
+TEST(LargeBlocks, ThreadsShareThePool) {
+  auto churn = [](int seed) {
+    for (int i = 0; i < 200; ++i) {
+      const std::size_t bytes = (std::size_t{64} << (static_cast<std::size_t>(i + seed) % 5)) * 1024;
+      auto* p = static_cast<unsigned char*>(allocate_large_block(bytes));
+      std::memset(p, seed, bytes);
+      for (std::size_t k = 0; k < bytes; k += 4096) ASSERT_EQ(p[k], seed);
+      free_large_block(p, bytes);
+    }
+  };
+  std::thread t1(churn, 1), t2(churn, 2);
+  t1.join();
+  t2.join();
+}
