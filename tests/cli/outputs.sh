@@ -33,6 +33,16 @@ if [ "$(id -u)" -ne 0 ]; then
   cmp -s "$dir/out/report.txt" "$dir/report.before" || fail "previous report changed"
   chmod u+w "$dir/out"
 fi
+# One output that cannot be put in place (a directory where spiral.csv goes): exit 3,
+# the file named, and none of the set replaced (they are renamed only once all can be).
+mkdir -p "$dir/set" && "$exe" predict "$mariner" -o "$dir/set" -q --classic --no-plots || fail "set: first run failed"
+cp "$dir/set/report.txt" "$dir/set.report.before"
+rm "$dir/set/spiral.csv" && mkdir -p "$dir/set/spiral.csv/keep"
+"$exe" predict "$mariner" -o "$dir/set" -q --no-plots 2>"$dir/err"; code=$?
+[ "$code" -eq 3 ] || fail "blocked spiral.csv: expected exit 3, got $code"
+grep -q 'cannot write .*spiral.csv: rename: Is a directory' "$dir/err" || fail "blocked spiral.csv: no clear message: $(cat "$dir/err")"
+cmp -s "$dir/set/report.txt" "$dir/set.report.before" || fail "blocked spiral.csv: report.txt was replaced"
+ls -a "$dir/set" | grep -q '\.tmp-' && fail "blocked spiral.csv: temporary file left behind"
 # As root permissions do not stop writes: a path whose parent is a file cannot be created.
 touch "$dir/afile"
 "$exe" predict "$mariner" -o "$dir/afile/out" -q 2>"$dir/err"; code=$?
