@@ -120,7 +120,7 @@ foreach(case_regex
   list(GET parts 0 case)
   list(GET parts 1 regex)
   add_test(NAME cli.study.bad.${case}
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study/bad_study.sh ${SHIPMAN_EXE} ${CMAKE_CURRENT_SOURCE_DIR}/study/bad/${case}.toml "${regex}")
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh ${SHIPMAN_EXE} ${CMAKE_CURRENT_SOURCE_DIR}/study/bad/${case}.toml "${regex}" study)
 endforeach()
 add_test(NAME cli.study.jobs_shards_merge
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study/cli_study.sh ${SHIPMAN_EXE} ${CMAKE_CURRENT_SOURCE_DIR}/study/small_monte_carlo.toml)

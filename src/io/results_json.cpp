@@ -40,6 +40,16 @@ ordered_json run_status(const RunResult& r, bool time_limit_completes = false) {
   return j;
 }
 
+/// The keys every zig-zag object starts with: its orders and its overshoots.
+ordered_json zigzag_json_head(const ZigzagResult& z) {
+  ordered_json o;
+  o["rudder_deg"] = given_degrees(z.run.spec.rudder);
+  o["heading_deg"] = given_degrees(z.run.spec.heading);
+  o["first_rudder_deg"] = given_degrees(z.run.spec.first_side * z.run.spec.rudder);
+  o["overshoots_deg"] = numbers(z.measures.overshoots, 1.0 / units::kDegree);
+  return o;
+}
+
 }  // namespace
 
 ordered_json imo_json(const ImoResult& imo) {
@@ -87,11 +97,7 @@ ordered_json imo_json(const ImoResult& imo) {
   o["turns"] = turns;
   ordered_json zz = ordered_json::array();
   for (const ZigzagResult& z : imo.zigzags) {
-    ordered_json k;
-    k["rudder_deg"] = given_degrees(z.run.spec.rudder);
-    k["heading_deg"] = given_degrees(z.run.spec.heading);
-    k["first_rudder_deg"] = given_degrees(z.run.spec.first_side * z.run.spec.rudder);
-    k["overshoots_deg"] = numbers(z.measures.overshoots, 1.0 / units::kDegree);
+    ordered_json k = zigzag_json_head(z);
     k["period_s"] = number(z.measures.period);
     k["run"] = run_status(z.run.result, true);
     zz.push_back(std::move(k));
@@ -237,11 +243,7 @@ ordered_json results_json(const Prediction& p) {
   {
     ordered_json zz = ordered_json::array();
     for (const ZigzagResult& z : p.zigzags) {
-      ordered_json o;
-      o["rudder_deg"] = given_degrees(z.run.spec.rudder);
-      o["heading_deg"] = given_degrees(z.run.spec.heading);
-      o["first_rudder_deg"] = given_degrees(z.run.spec.first_side * z.run.spec.rudder);
-      o["overshoots_deg"] = numbers(z.measures.overshoots, 1.0 / units::kDegree);
+      ordered_json o = zigzag_json_head(z);
       o["overshoot_times_s"] = numbers(z.measures.overshoot_times);
       o["execute_times_s"] = numbers(z.run.execute_times);
       o["reach_times_s"] = numbers(z.measures.reach_times);

@@ -330,12 +330,7 @@ std::string html_report(const Prediction& p, const std::vector<HtmlPlot>& plots)
   // Coefficients and stability (page 3).
   {
     page.line("<section id=\"coefficients\"><h2>Coefficients and stability</h2>");
-    std::vector<Coef> eq[3];
-    for (std::size_t i = 0; i < kCoefficientCount; ++i) {
-      const Coef c = static_cast<Coef>(i);
-      const char e = coefficient_equation(c);
-      eq[e == 'X' ? 0 : e == 'Y' ? 1 : 2].push_back(c);
-    }
+    const auto eq = coefficients_by_equation();
     const std::size_t n = std::max({eq[0].size(), eq[1].size(), eq[2].size()});
     std::vector<std::vector<std::string>> rows;
     for (std::size_t r = 0; r < n; ++r) {

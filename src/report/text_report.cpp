@@ -265,12 +265,7 @@ std::string text_report(const Prediction& p) {
   pages.line("COEFFICIENTS (INPUT DATA) AND STABILITY ROOTS");
   pages.line("");
   {
-    std::vector<Coef> eq[3];
-    for (std::size_t i = 0; i < kCoefficientCount; ++i) {
-      const Coef c = static_cast<Coef>(i);
-      const char e = coefficient_equation(c);
-      eq[e == 'X' ? 0 : e == 'Y' ? 1 : 2].push_back(c);
-    }
+    const auto eq = coefficients_by_equation();
     pages.line(fmt::format("{:<30}{:<30}{:<30}", "X-EQUATION", "Y-EQUATION", "N-EQUATION"));
     pages.line(fmt::format("{:<10}{:<20}{:<10}{:<20}{:<10}{:<20}", "VARIABLE", "COEFFICIENT", "VARIABLE",
                            "COEFFICIENT", "VARIABLE", "COEFFICIENT"));

@@ -15,6 +15,7 @@
 #include <thread>
 #include <vector>
 
+#include "../support/temp_dir.hpp"
 #include "shipman/core/atomic_file.hpp"
 #include "shipman/core/errors.hpp"
 #include "shipman/core/large_blocks.hpp"
@@ -22,26 +23,9 @@
 
 namespace fs = std::filesystem;
 using namespace shipman;
+using shipman::test::TempDir;
 
 namespace {
-
-class TempDir {
- public:
-  TempDir() {
-    std::string tmpl = (fs::temp_directory_path() / "shipman-test-XXXXXX").string();
-    if (!::mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp failed");
-    path_ = tmpl;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::permissions(path_, fs::perms::owner_all, fs::perm_options::add, ec);
-    fs::remove_all(path_, ec);
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
 
 std::string read(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -92,63 +76,63 @@ TEST(OutputFiles, PiecesAreWrittenInOrderWhateverTheThreads) {
     TempDir dir;
     OutputFiles out;
     std::vector<std::pair<fs::path, PiecewiseContent>> files{
-        {dir.path() / "a.txt", numbered("a", 1)},
-        {dir.path() / "b.txt", numbered("b", 257)},  // more pieces than slots, many times over
-        {dir.path() / "empty.txt", numbered("e", 0)},
-        {dir.path() / "c.txt", numbered("c", 3)}};
+        {dir.path / "a.txt", numbered("a", 1)},
+        {dir.path / "b.txt", numbered("b", 257)},  // more pieces than slots, many times over
+        {dir.path / "empty.txt", numbered("e", 0)},
+        {dir.path / "c.txt", numbered("c", 3)}};
     out.add(files, threads);
-    EXPECT_EQ(entries(dir.path()).size(), 4u) << "the temporaries, before commit";
+    EXPECT_EQ(entries(dir.path).size(), 4u) << "the temporaries, before commit";
     out.commit();
-    EXPECT_EQ(entries(dir.path()), (std::vector<std::string>{"a.txt", "b.txt", "c.txt", "empty.txt"}));
-    EXPECT_EQ(read(dir.path() / "a.txt"), numbered_text("a", 1)) << threads << " threads";
-    EXPECT_EQ(read(dir.path() / "b.txt"), numbered_text("b", 257)) << threads << " threads";
-    EXPECT_EQ(read(dir.path() / "c.txt"), numbered_text("c", 3)) << threads << " threads";
-    EXPECT_EQ(read(dir.path() / "empty.txt"), "");
-    EXPECT_EQ(fs::status(dir.path() / "b.txt").permissions() & fs::perms::all,
+    EXPECT_EQ(entries(dir.path), (std::vector<std::string>{"a.txt", "b.txt", "c.txt", "empty.txt"}));
+    EXPECT_EQ(read(dir.path / "a.txt"), numbered_text("a", 1)) << threads << " threads";
+    EXPECT_EQ(read(dir.path / "b.txt"), numbered_text("b", 257)) << threads << " threads";
+    EXPECT_EQ(read(dir.path / "c.txt"), numbered_text("c", 3)) << threads << " threads";
+    EXPECT_EQ(read(dir.path / "empty.txt"), "");
+    EXPECT_EQ(fs::status(dir.path / "b.txt").permissions() & fs::perms::all,
               fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read | fs::perms::others_read);
   }
 }
 
 TEST(OutputFiles, NothingIsReplacedBeforeCommitAndAnUncommittedSetLeavesNoTrace) {
   TempDir dir;
-  write_file_atomically(dir.path() / "report.txt", "previous\n");
+  write_file_atomically(dir.path / "report.txt", "previous\n");
   {
     OutputFiles out;
-    out.add(dir.path() / "report.txt", "new\n");
-    out.add({{dir.path() / "spiral.csv", numbered("s", 10)}}, 2);
-    EXPECT_EQ(read(dir.path() / "report.txt"), "previous\n");
+    out.add(dir.path / "report.txt", "new\n");
+    out.add({{dir.path / "spiral.csv", numbered("s", 10)}}, 2);
+    EXPECT_EQ(read(dir.path / "report.txt"), "previous\n");
   }  // destroyed uncommitted: a failed run
-  EXPECT_EQ(entries(dir.path()), std::vector<std::string>{"report.txt"});
-  EXPECT_EQ(read(dir.path() / "report.txt"), "previous\n");
+  EXPECT_EQ(entries(dir.path), std::vector<std::string>{"report.txt"});
+  EXPECT_EQ(read(dir.path / "report.txt"), "previous\n");
 }
 
 TEST(OutputFiles, ARendererThatThrowsFailsTheWholeSet) {
   for (unsigned threads : {0u, 1u, 2u}) {
     TempDir dir;
-    write_file_atomically(dir.path() / "a.txt", "previous\n");
+    write_file_atomically(dir.path / "a.txt", "previous\n");
     OutputFiles out;
     PiecewiseContent failing{100, [](std::size_t k, std::string& text) {
                                if (k == 37) throw std::runtime_error("piece 37 failed");
                                text += "x";
                              }};
-    std::vector<std::pair<fs::path, PiecewiseContent>> files{{dir.path() / "a.txt", numbered("a", 5)},
-                                                             {dir.path() / "b.txt", failing}};
+    std::vector<std::pair<fs::path, PiecewiseContent>> files{{dir.path / "a.txt", numbered("a", 5)},
+                                                             {dir.path / "b.txt", failing}};
     try {
       out.add(files, threads);
       FAIL() << "expected the renderer's exception";
     } catch (const std::runtime_error& e) {
       EXPECT_STREQ(e.what(), "piece 37 failed");
     }
-    EXPECT_EQ(entries(dir.path()), std::vector<std::string>{"a.txt"}) << "no temporary left";
-    EXPECT_EQ(read(dir.path() / "a.txt"), "previous\n");
+    EXPECT_EQ(entries(dir.path), std::vector<std::string>{"a.txt"}) << "no temporary left";
+    EXPECT_EQ(read(dir.path / "a.txt"), "previous\n");
   }
 }
 
 TEST(OutputFiles, AFileThatCannotBeCreatedIsNamedAndTheOthersAreRemoved) {
   TempDir dir;
   OutputFiles out;
-  out.add(dir.path() / "first.txt", "1\n");
-  const fs::path second = dir.path() / "missing" / "second.txt";  // (root writes into read-only ones)
+  out.add(dir.path / "first.txt", "1\n");
+  const fs::path second = dir.path / "missing" / "second.txt";  // (root writes into read-only ones)
   try {
     out.add(second, "2\n");
     FAIL() << "expected OutputError";
@@ -157,22 +141,22 @@ TEST(OutputFiles, AFileThatCannotBeCreatedIsNamedAndTheOthersAreRemoved) {
               std::string::npos)
         << e.what();
   }
-  EXPECT_TRUE(entries(dir.path()).empty()) << "first.txt's temporary is removed";
+  EXPECT_TRUE(entries(dir.path).empty()) << "first.txt's temporary is removed";
 }
 
 TEST(OutputFiles, ACommitThatCannotRenameSaysSo) {
   TempDir dir;
-  fs::create_directory(dir.path() / "report.txt");  // a directory where the file should go
-  fs::create_directory(dir.path() / "report.txt" / "inside");
+  fs::create_directory(dir.path / "report.txt");  // a directory where the file should go
+  fs::create_directory(dir.path / "report.txt" / "inside");
   OutputFiles out;
-  out.add(dir.path() / "report.txt", "text\n");
+  out.add(dir.path / "report.txt", "text\n");
   try {
     out.commit();
     FAIL() << "expected OutputError";
   } catch (const OutputError& e) {
     EXPECT_NE(std::string(e.what()).find("report.txt: rename: "), std::string::npos) << e.what();
   }
-  EXPECT_EQ(entries(dir.path()), std::vector<std::string>{"report.txt"}) << "no temporary left";
+  EXPECT_EQ(entries(dir.path), std::vector<std::string>{"report.txt"}) << "no temporary left";
 }
 
 TEST(HistoryCsv, ThePiecesMakeTheWholeText) {

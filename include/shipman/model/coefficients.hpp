@@ -4,6 +4,7 @@
 /// Values are stored as plain non-dimensional numbers (840e-5, not 840).
 
 #include <array>
+#include <vector>
 #include <cstddef>
 #include <optional>
 #include <string_view>
@@ -37,6 +38,8 @@ inline constexpr std::size_t kCoefficientCount = static_cast<std::size_t>(Coef::
 std::string_view coefficient_name(Coef c);
 /// Which equation the coefficient belongs to: 'X', 'Y' or 'N'.
 char coefficient_equation(Coef c);
+/// The coefficients of the X, Y and N equations ([0], [1], [2]), each in declaration order.
+std::array<std::vector<Coef>, 3> coefficients_by_equation();
 /// The coefficient with that identifier, or nothing.
 std::optional<Coef> coefficient_from_name(std::string_view name);
 
