@@ -17,7 +17,7 @@ add_executable(shipman_tests
 target_link_libraries(shipman_tests PRIVATE shipman::shipman GTest::gtest_main shipman_warnings)
 target_compile_definitions(shipman_tests PRIVATE
   SHIPMAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  SHIPMAN_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/../shared/spec/reference")
+  SHIPMAN_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden/data")
 gtest_discover_tests(shipman_tests DISCOVERY_TIMEOUT 60)
 
 # Command-line tests: the program as a user runs it (tests/cli/expect.sh EXIT REGEX CMD...).
@@ -102,7 +102,7 @@ add_executable(shipman_study_tests study/test_study.cpp study/test_findings.cpp)
 target_link_libraries(shipman_study_tests PRIVATE shipman::shipman GTest::gtest_main shipman_warnings)
 target_compile_definitions(shipman_study_tests PRIVATE
   SHIPMAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  SHIPMAN_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/../shared/spec/reference")
+  SHIPMAN_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden/data")
 gtest_discover_tests(shipman_study_tests DISCOVERY_TIMEOUT 60)
 shipman_cli_test(study_help 0 "--shard" ${SHIPMAN_EXE} study --help)
 shipman_cli_test(merge_help 0 "same study" ${SHIPMAN_EXE} merge --help)

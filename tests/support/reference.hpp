@@ -1,5 +1,5 @@
 #pragma once
-// Reading the published reference tables of shared/spec/reference (CSV with a header).
+// Reading the published reference tables of tests/golden/data (CSV with a header; provenance in its README.md).
 
 #include <fstream>
 #include <map>
