@@ -31,8 +31,9 @@ PredictionOptions classic_1965_options() {
   PredictionOptions o;
   o.integrator.kind = IntegratorKind::Classic;
   o.integrator.classic_step = 1.0;
-  o.initial_rudder = InitialRudder::NeutralRounded;
+  o.initial_rudder = InitialRudder::Neutral;  // computed, -N0/ND = 1.156 deg for the MARINER
   o.events = EventLocation::FirstSample;
+  o.printed_distances = PrintedDistances::Truncated;
   return o;
 }
 
@@ -91,17 +92,13 @@ Prediction predict(const ShipData& ship, const PredictionSpec& spec,
   ctx.initial = p.initial_state;
   ctx.initial_rudder = p.initial_rudder;
   const EventLocation location = options.events;
-  auto note_failure = [&](const std::string& what, const RunResult& r) {
-    if (!r.ok()) p.warnings.push_back(what + " failed: " + r.message);
-  };
   auto turn = [&](double command) {
     TurningResult t;
     t.run = run_turning_circle(ctx, command, spec.turning_heading_change, spec.turning_time_limit);
     // A failed run measures nothing: its parameters stay empty (the run status says why).
     t.parameters = t.run.result.ok() ? turning_parameters(t.run.trajectory, command, location)
                                      : unmeasured_turn(command);
-    note_failure(fmt::format("turning circle at {:.1f} deg rudder", units::deg(command)), t.run.result);
-    if (t.run.result.status == RunStatus::TimeLimit)
+    if (t.run.result.outcome == Outcome::TimeLimited)
       p.warnings.push_back(fmt::format(
           "turning circle at {:.1f} deg rudder: heading change {:.0f} deg not reached in {:.0f} s",
           units::deg(command), units::deg(spec.turning_heading_change), spec.turning_time_limit));
@@ -127,8 +124,6 @@ Prediction predict(const ShipData& ship, const PredictionSpec& spec,
     r.run = run_zigzag(ctx, z);
     if (r.run.result.ok())
       r.measures = zigzag_measures(r.run.trajectory, r.run.execute_times, z.heading, location);
-    note_failure(fmt::format("{:.1f}/{:.1f} zig-zag", units::deg(z.rudder), units::deg(z.heading)),
-                 r.run.result);
     p.zigzags.push_back(std::move(r));
   }
   if (spec.spiral) {
@@ -137,7 +132,6 @@ Prediction predict(const ShipData& ship, const PredictionSpec& spec,
     for (const auto& step : s.run.steps)
       s.points.push_back(spiral_point(s.run.trajectory, step.rudder, step.t_start, step.t_end,
                                       step.steady));
-    note_failure("spiral", s.run.result);
     p.spiral = std::move(s);
   }
   for (const double rudder : spec.pull_out_rudders) {
@@ -145,19 +139,14 @@ Prediction predict(const ShipData& ship, const PredictionSpec& spec,
     r.run = run_pull_out(ctx, rudder, spec.pull_out_turn_time, spec.pull_out_decay_time,
                          spec.spiral.value_or(SpiralSpec{}));
     r.measures = pull_out_measures(r.run.trajectory, rudder, r.run.t_release);
-    note_failure(fmt::format("pull-out from {:.1f} deg", units::deg(rudder)), r.run.result);
     p.pull_outs.push_back(std::move(r));
   }
   if (spec.reverse_spiral) {
     p.reverse_spiral = run_reverse_spiral(ctx, *spec.reverse_spiral);
-    note_failure("reverse spiral", p.reverse_spiral->result);
   }
-  if (spec.imo) {
-    p.imo = run_imo(ctx, ship, location);
-    for (const auto& t : p.imo->turns) note_failure("IMO turning circle", t.run.result);
-    for (const auto& r : p.imo->initial) note_failure("IMO initial turning", r.run.result);
-    for (const auto& z : p.imo->zigzags) note_failure("IMO zig-zag", z.run.result);
-  }
+  if (spec.imo) p.imo = run_imo(ctx, ship, location);
+  for (const RunRecord& failed : failed_runs(p))
+    p.warnings.push_back(failed.maneuver + " failed: " + failed.result->message);
   if (p.xfit) {
     // The fitted X polynomial is read outside the EHP speeds it was fitted over?
     double lowest = u0;
@@ -185,19 +174,33 @@ Prediction predict(const ShipData& ship, const PredictionSpec& spec,
   return p;
 }
 
-std::vector<const RunResult*> run_results(const Prediction& p) {
-  std::vector<const RunResult*> out;
-  for (const auto& t : p.turning_parameters) out.push_back(&t.run.result);
-  for (const auto& t : p.turning_circles) out.push_back(&t.run.result);
-  for (const auto& z : p.zigzags) out.push_back(&z.run.result);
-  if (p.spiral) out.push_back(&p.spiral->run.result);
-  for (const auto& r : p.pull_outs) out.push_back(&r.run.result);
-  if (p.reverse_spiral) out.push_back(&p.reverse_spiral->result);
-  if (p.imo) {
-    for (const auto& t : p.imo->turns) out.push_back(&t.run.result);
-    for (const auto& r : p.imo->initial) out.push_back(&r.run.result);
-    for (const auto& z : p.imo->zigzags) out.push_back(&z.run.result);
+std::vector<RunRecord> run_results(const Prediction& p) {
+  std::vector<RunRecord> out;
+  auto turn = [](const TurningRun& t) { return fmt::format("turning circle at {:.1f} deg rudder", units::deg(t.command)); };
+  for (const auto& t : p.turning_parameters) out.push_back({turn(t.run), &t.run.result});
+  for (const auto& t : p.turning_circles) {
+    const bool reused = std::any_of(p.turning_parameters.begin(), p.turning_parameters.end(),
+                                    [&](const TurningResult& q) { return q.run.command == t.run.command; });
+    if (!reused) out.push_back({turn(t.run), &t.run.result});
   }
+  for (const auto& z : p.zigzags)
+    out.push_back({fmt::format("{:.1f}/{:.1f} zig-zag", units::deg(z.run.spec.rudder), units::deg(z.run.spec.heading)),
+                   &z.run.result});
+  if (p.spiral) out.push_back({"spiral", &p.spiral->run.result});
+  for (const auto& r : p.pull_outs)
+    out.push_back({fmt::format("pull-out from {:.1f} deg", units::deg(r.run.rudder)), &r.run.result});
+  if (p.reverse_spiral) out.push_back({"reverse spiral", &p.reverse_spiral->result});
+  if (p.imo) {
+    for (const auto& t : p.imo->turns) out.push_back({"IMO turning circle", &t.run.result});
+    for (const auto& r : p.imo->initial) out.push_back({"IMO initial turning", &r.run.result});
+    for (const auto& z : p.imo->zigzags) out.push_back({"IMO zig-zag", &z.run.result});
+  }
+  return out;
+}
+
+std::vector<RunRecord> failed_runs(const Prediction& p) {
+  std::vector<RunRecord> out = run_results(p);
+  std::erase_if(out, [](const RunRecord& r) { return r.result->ok(); });
   return out;
 }
 

@@ -39,6 +39,7 @@ struct PredictArgs {
   double max_step = 5.0;
   std::string interpolation;
   std::string initial_rudder;
+  std::string printed_distances;
   std::vector<double> turning_rudders;
   std::vector<double> turning_circles;
   std::vector<std::string> zigzags;
@@ -122,6 +123,8 @@ int run_predict(const PredictArgs& a) {
   if (!a.interpolation.empty()) options.interpolation = interpolation_from(a.interpolation);
   if (a.initial_rudder == "exact") options.initial_rudder = InitialRudder::Neutral;
   if (a.initial_rudder == "rounded") options.initial_rudder = InitialRudder::NeutralRounded;
+  if (a.printed_distances == "truncated") options.printed_distances = PrintedDistances::Truncated;
+  if (a.printed_distances == "rounded") options.printed_distances = PrintedDistances::Rounded;
 
   PredictionSpec spec = file.maneuvers;
   const double max_angle = file.ship.steering.max_angle;
@@ -208,8 +211,7 @@ int run_predict(const PredictArgs& a) {
   }();
   for (const auto& w : p.warnings) std::cerr << "shipman: warning: " << w << "\n";
   p.warnings.insert(p.warnings.begin(), file.warnings.begin(), file.warnings.end());
-  const auto results = run_results(p);
-  const bool failed = std::any_of(results.begin(), results.end(), [](const RunResult* r) { return !r->ok(); });
+  const bool failed = !failed_runs(p).empty();
   if (a.imo_only) {  // the spec held the IMO maneuvers only
     std::cout << (a.json ? imo_json(*p.imo).dump(2) + "\n"
                          : fmt::format("{}\n{}\n\n{}", p.ship.title, std::string(p.ship.title.size(), '='),
@@ -342,7 +344,7 @@ int main(int argc, char** argv) {
                           "Directory for report.txt, results.json, CSV histories, plots and report.html");
   predict_cmd->add_flag("--classic", a.classic,
                         "Reproduce the 1965 program: semi-implicit Euler with dt = 1 s, events at the step "
-                        "reached, rudder starting at the neutral angle rounded to 0.1 deg");
+                        "reached, page-4 distances truncated as XPMC printed them");
   predict_cmd->add_option("--integrator", a.integrator, "adaptive (default) or classic")
       ->check(CLI::IsMember({"adaptive", "classic"}));
   predict_cmd->add_option("--step", a.step, "Classic integrator step [s]")->check(CLI::PositiveNumber)->default_val(1.0);
@@ -353,8 +355,13 @@ int main(int argc, char** argv) {
   predict_cmd->add_option("--interpolation", a.interpolation, "Open-water curve reading for the X fit")
       ->check(CLI::IsMember({"quartic-in-J2", "linear", "lagrange3", "lagrange4", "natural-spline"}));
   predict_cmd->add_option("--initial-rudder", a.initial_rudder,
-                          "exact: the neutral angle; rounded: rounded to 0.1 deg as in 1965 (default with --classic)")
+                          "exact (default): the computed neutral angle; rounded: that angle rounded to 0.1 deg, "
+                          "as the 1965 report printed it")
       ->check(CLI::IsMember({"exact", "rounded"}));
+  predict_cmd->add_option("--printed-distances", a.printed_distances,
+                          "Page-4 distances in the reports: rounded (default) or truncated toward zero as XPMC "
+                          "printed them (default with --classic)")
+      ->check(CLI::IsMember({"rounded", "truncated"}));
   predict_cmd->add_option("--turning-rudders", a.turning_rudders,
                           "Rudder angles [deg] of the turning-parameter table, each run to port and starboard")
       ->delimiter(',');

@@ -41,7 +41,13 @@ PredictionSpec standard_1965_spec();
 /// The rudder angle every maneuver starts from (MODEL.md section 8).
 enum class InitialRudder {
   Neutral,         ///< the exact root of f3 = 0 on the straight course
-  NeutralRounded,  ///< that root rounded to 0.1 deg, as XPMC printed and used it (1.2 deg)
+  NeutralRounded,  ///< that root rounded to 0.1 deg, as XPMC printed it (1.2 deg for the MARINER)
+};
+
+/// How the text and HTML reports print the distances of the turning-parameter table.
+enum class PrintedDistances {
+  Rounded,    ///< to the nearest whole unit
+  Truncated,  ///< toward zero, as XPMC printed them (docs/report.md); the steady radius is rounded
 };
 
 struct PredictionOptions {
@@ -49,11 +55,12 @@ struct PredictionOptions {
   Interpolation interpolation = Interpolation::QuarticInJ2;
   InitialRudder initial_rudder = InitialRudder::Neutral;
   EventLocation events = EventLocation::Interpolated;  ///< how page-4 events are dated
+  PrintedDistances printed_distances = PrintedDistances::Rounded;  ///< report style of page 4
 };
 
 /// The options that reproduce the 1965 program: the classic integrator with dt = 1 s,
-/// events at the first step reached, the neutral rudder rounded to 0.1 deg.
-/// (Both are needed to reproduce its page 4 to the printed foot; docs/report.md.)
+/// events at the first step reached, the rudder starting at the computed neutral angle
+/// (docs/model.md section 8), and page-4 distances truncated as XPMC printed them.
 PredictionOptions classic_1965_options();
 
 struct TurningResult {
@@ -109,9 +116,20 @@ struct Prediction {
 /// and 20/20 zig-zags started to either side; stopping is not assessed (no astern model).
 ImoResult run_imo(const ManeuverContext& ctx, const ShipData& ship, EventLocation location);
 
-/// How every simulation of the prediction ended, in report order: the turning-parameter
-/// table, turning circles, zig-zags, spiral, pull-outs, reverse spiral, IMO maneuvers.
-std::vector<const RunResult*> run_results(const Prediction& p);
+/// One simulation of a prediction: what it was ("turning circle at 35.0 deg rudder",
+/// "20.0/20.0 zig-zag", "spiral" ...) and how it ended (result->outcome).
+struct RunRecord {
+  std::string maneuver;
+  const RunResult* result = nullptr;
+};
+
+/// Every simulation of the prediction, in report order: the turning-parameter table,
+/// turning circles, zig-zags, spiral, pull-outs, reverse spiral, IMO maneuvers. A turning
+/// circle that reuses a run of the parameter table is listed once.
+std::vector<RunRecord> run_results(const Prediction& p);
+
+/// The failed ones among run_results(p), in the same order.
+std::vector<RunRecord> failed_runs(const Prediction& p);
 
 /// The pairs (i, k), i < k, of pull-outs from opposite sides that both completed, in
 /// order: each gives a stable/unstable verdict (pull_out_stable).

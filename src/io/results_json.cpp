@@ -28,14 +28,10 @@ ordered_json numbers(const std::vector<double>& v, double scale = 1.0) {
   return a;
 }
 
-/// "completed", "failed", or "time_limit" when a run that should end on an event
-/// (a turn reaching its heading change) ran out of time instead. A zig-zag ends on its
-/// duration, so for it a time limit is completion.
-ordered_json run_status(const RunResult& r, bool time_limit_completes = false) {
+/// The run's outcome, as the maneuver decided it (maneuver/simulator.hpp, Outcome).
+ordered_json run_status(const RunResult& r) {
   ordered_json j;
-  const bool completed = r.status == RunStatus::EventReached || r.status == RunStatus::ConditionMet ||
-                         (r.status == RunStatus::TimeLimit && time_limit_completes);
-  j["status"] = r.status == RunStatus::Diverged ? "failed" : completed ? "completed" : "time_limit";
+  j["status"] = outcome_name(r.outcome);
   if (!r.message.empty()) j["message"] = r.message;
   return j;
 }
@@ -99,7 +95,7 @@ ordered_json imo_json(const ImoResult& imo) {
   for (const ZigzagResult& z : imo.zigzags) {
     ordered_json k = zigzag_json_head(z);
     k["period_s"] = number(z.measures.period);
-    k["run"] = run_status(z.run.result, true);
+    k["run"] = run_status(z.run.result);
     zz.push_back(std::move(k));
   }
   o["zigzags"] = zz;
@@ -141,6 +137,7 @@ ordered_json results_json(const Prediction& p) {
     o["speed_scaling"] = p.ship.scaling == SpeedScaling::ForwardSpeed ? "forward_speed" : "total_speed";
     o["open_water_interpolation"] = std::string(interpolation_name(p.options.interpolation));
     o["events"] = p.options.events == EventLocation::FirstSample ? "first_step_reached" : "interpolated";
+    o["printed_distances"] = p.options.printed_distances == PrintedDistances::Truncated ? "truncated" : "rounded";
     o["initial_condition"] = p.ship.initial_condition == InitialCondition::NeutralRudder ? "neutral_rudder"
                                                                                       : "straight_equilibrium";
     o["initial_rudder_deg"] = number(deg(p.initial_rudder));
@@ -248,7 +245,7 @@ ordered_json results_json(const Prediction& p) {
       o["execute_times_s"] = numbers(z.run.execute_times);
       o["reach_times_s"] = numbers(z.measures.reach_times);
       o["period_s"] = number(z.measures.period);
-      o["run"] = run_status(z.run.result, true);
+      o["run"] = run_status(z.run.result);
       o["history"] = history_json(z.run.trajectory);
       zz.push_back(std::move(o));
     }
@@ -270,7 +267,7 @@ ordered_json results_json(const Prediction& p) {
     ordered_json s;
     s["steps"] = steps;
     // Each step's own end is in "steady"; the spiral as a whole completed unless it failed.
-    s["run"] = run_status(p.spiral->run.result, true);
+    s["run"] = run_status(p.spiral->run.result);
     j["spiral"] = s;
   } else {
     j["spiral"] = nullptr;
@@ -283,7 +280,7 @@ ordered_json results_json(const Prediction& p) {
       o["release_time_s"] = number(r.run.t_release);
       o["release_yaw_rate_deg_s"] = number(deg(r.measures.release_yaw_rate));
       o["residual_yaw_rate_deg_s"] = number(deg(r.measures.residual_yaw_rate));
-      o["run"] = run_status(r.run.result, true);
+      o["run"] = run_status(r.run.result);
       o["history"] = history_json(r.run.trajectory);
       pulls.push_back(std::move(o));
     }
@@ -309,7 +306,7 @@ ordered_json results_json(const Prediction& p) {
     }
     ordered_json o;
     o["points"] = points;
-    o["run"] = run_status(p.reverse_spiral->result, true);
+    o["run"] = run_status(p.reverse_spiral->result);
     j["reverse_spiral"] = o;
   } else {
     j["reverse_spiral"] = nullptr;

@@ -44,6 +44,7 @@ ZigzagRun run_zigzag(const ManeuverContext& ctx, const ZigzagSpec& spec) {
     if (run.result.status != RunStatus::EventReached) break;
     side = -side;
   }
+  run.result.complete_on_time_limit();
   run.trajectory = sim.take_trajectory();
   return run;
 }
@@ -110,6 +111,7 @@ SpiralRun run_spiral(const ManeuverContext& ctx, const SpiralSpec& spec) {
     run.steps.push_back(step);
     if (!run.result.ok()) break;
   }
+  run.result.complete_on_time_limit();
   run.trajectory = sim.take_trajectory();
   return run;
 }
@@ -127,6 +129,7 @@ PullOutRun run_pull_out(const ManeuverContext& ctx, double rudder, double turn_t
     run.t_release = sim.time();
     run.result = sim.run_until(sim.time() + decay_time);
   }
+  run.result.complete_on_time_limit();
   run.trajectory = sim.take_trajectory();
   return run;
 }
@@ -183,6 +186,7 @@ ReverseSpiralRun run_reverse_spiral(const ManeuverContext& ctx, const ReverseSpi
     run.points.push_back(point);
     if (!run.result.ok()) break;
   }
+  run.result.complete_on_time_limit();
   run.trajectory = sim.take_trajectory();
   return run;
 }

@@ -73,9 +73,22 @@ std::string Simulator::check_state(const State& x, double t) const {
   return {};
 }
 
+const char* outcome_name(Outcome outcome) {
+  switch (outcome) {
+    case Outcome::Completed: return "completed";
+    case Outcome::TimeLimited: return "time_limit";
+    case Outcome::Failed: return "failed";
+  }
+  return "failed";
+}
+
 RunResult Simulator::run_until(double t_end, const Witness& witness, const StopCondition& stop) {
-  return options_.kind == IntegratorKind::Classic ? run_classic(t_end, witness, stop)
-                                                   : run_adaptive(t_end, witness, stop);
+  RunResult r = options_.kind == IntegratorKind::Classic ? run_classic(t_end, witness, stop)
+                                                         : run_adaptive(t_end, witness, stop);
+  r.outcome = r.status == RunStatus::Diverged    ? Outcome::Failed
+              : r.status == RunStatus::TimeLimit ? Outcome::TimeLimited
+                                                 : Outcome::Completed;
+  return r;
 }
 
 RunResult Simulator::run_classic(double t_end, const Witness& witness, const StopCondition& stop) {

@@ -121,12 +121,14 @@ std::string th(const std::string& name, const std::string& unit = "") {
   return esc(name) + (unit.empty() ? "" : "<br><span class=\"u\">" + esc(unit) + "</span>");
 }
 
-/// As results.json's run.status (docs/results.md section 4): a zig-zag, spiral or
-/// pull-out that ran its whole time completed; a turn that did so hit its time limit.
-std::string status_text(const RunResult& r, bool time_limit_completes = false) {
-  if (r.status == RunStatus::Diverged) return "FAILED";
-  if (r.status == RunStatus::TimeLimit && !time_limit_completes) return "time limit";
-  return "completed";
+/// The run's outcome, as results.json's run.status (docs/results.md section 4).
+std::string status_text(const RunResult& r) {
+  switch (r.outcome) {
+    case Outcome::Failed: return "FAILED";
+    case Outcome::TimeLimited: return "time limit";
+    case Outcome::Completed: return "completed";
+  }
+  return "FAILED";
 }
 
 std::string plant_text(const PowerPlant& plant) {
@@ -410,7 +412,7 @@ std::string html_report(const Prediction& p, const std::vector<HtmlPlot>& plots)
                                   std::round(deg(z.run.spec.heading) * 10) / 10),
                       z.run.spec.first_side < 0 ? "starboard" : "port", list(z.measures.overshoots, units::kDegree, 1),
                       z.measures.reach_times.empty() ? "–" : num(z.measures.reach_times.front(), 1),
-                      num(z.measures.period, 1), list(z.run.execute_times, 1.0, 1), status_text(z.run.result, true)});
+                      num(z.measures.period, 1), list(z.run.execute_times, 1.0, 1), status_text(z.run.result)});
     }
     page.table({th("zig-zag δ/ψ"), th("first rudder to"), th("overshoot angles", "deg"), th("time to 1st execute", "s"),
                 th("period", "s"), th("execute times", "s"), th("run")},
@@ -474,7 +476,7 @@ std::string html_report(const Prediction& p, const std::vector<HtmlPlot>& plots)
       const double end = r.run.trajectory.empty() ? r.run.t_release : r.run.trajectory.back().t;
       rows.push_back({num(deg(r.run.rudder), 1), num(r.run.t_release, 0), num(deg(r.measures.release_yaw_rate), 4),
                       num(deg(r.measures.residual_yaw_rate), 4), num(end - r.run.t_release, 0),
-                      status_text(r.run.result, true)});
+                      status_text(r.run.result)});
     }
     page.table({th("rudder angle", "deg"), th("released at", "s"), th("yaw rate at release", "deg/s"),
                 th("residual yaw rate", "deg/s"), th("run after release", "s"), th("run")},
@@ -548,7 +550,7 @@ std::string html_report(const Prediction& p, const std::vector<HtmlPlot>& plots)
           ov += (ov.empty() ? "" : ", ") + num(deg(z.measures.overshoots[i]), 1);
         rows.push_back({fmt::format("{:g}°/{:g}°", std::round(deg(z.run.spec.rudder)), std::round(deg(z.run.spec.heading))),
                         z.run.spec.first_side < 0 ? "starboard" : "port", ov.empty() ? "–" : ov,
-                        status_text(z.run.result, true)});
+                        status_text(z.run.result)});
       }
       page.table({th("zig-zag"), th("first rudder to"), th("overshoot angles", "deg"), th("run")}, rows, "",
                  "IMO zig-zags");

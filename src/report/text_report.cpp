@@ -184,6 +184,7 @@ std::string text_report(const Prediction& p) {
   const Printing pr(p.ship.display.imperial);
   const bool classic = p.options.integrator.kind == IntegratorKind::Classic;
   const bool at_steps = p.options.events == EventLocation::FirstSample;
+  const bool truncated = p.options.printed_distances == PrintedDistances::Truncated;
   Pages pages(p.ship.title);
   std::vector<std::pair<std::string, int>> contents;
   const auto& pp = p.ship.particulars;
@@ -319,8 +320,10 @@ std::string text_report(const Prediction& p) {
   if (!p.turning_parameters.empty()) {
     contents.emplace_back("TURNING CIRCLE PARAMETERS", pages.begin("turning parameters"));
     pages.line("TURNING CIRCLE PARAMETERS");
-    pages.line(at_steps ? "(DISTANCES TRUNCATED TO WHOLE UNITS AS XPMC PRINTED THEM; TIMES AT THE FIRST STEP REACHED)"
-                       : "(EVENTS LOCATED BETWEEN INTEGRATION STEPS)");
+    pages.line(fmt::format("({}; {})",
+                           truncated ? "DISTANCES TRUNCATED TO WHOLE UNITS AS XPMC PRINTED THEM"
+                                     : "DISTANCES ROUNDED TO WHOLE UNITS",
+                           at_steps ? "TIMES AT THE FIRST STEP REACHED" : "EVENTS LOCATED BETWEEN INTEGRATION STEPS"));
     pages.line("");
     pages.line(fmt::format("{:>8}{:>10}{:>10}{:>10}{:>10}{:>9}{:>9}{:>10}{:>10}{:>9}{:>9}", "RUDDER", "ADVANCE",
                            "TRANSFER", "MAX", "TACT", "TIME FOR", "HDG CHG", "MAX", "STEADY", "STEADY", "FINAL"));
@@ -330,12 +333,12 @@ std::string text_report(const Prediction& p) {
                            pr.length_name, pr.length_name, pr.length_name, "SEC", "SEC", pr.length_name,
                            pr.length_name, "DEG", "KNOTS"));
     pages.line("");
-    // XPMC's page 4 is reproduced with distances truncated toward zero and the steady
-    // radius rounded (docs/report.md); modern output rounds everything.
+    // PrintedDistances::Truncated prints XPMC's page 4: distances truncated toward zero,
+    // the steady radius rounded (docs/report.md); otherwise everything is rounded.
     auto dist = [&](const std::optional<double>& x, bool truncate = true) {
       if (!x) return fmt::format("{:>10}", "-");
       const double value = *x / pr.length;
-      return fmt::format("{:10.0f}", at_steps && truncate ? std::trunc(value) : std::round(value));
+      return fmt::format("{:10.0f}", truncated && truncate ? std::trunc(value) : std::round(value));
     };
     auto time = [&](const std::optional<double>& t) {
       if (!t) return fmt::format("{:>9}", "-");

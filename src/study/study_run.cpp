@@ -48,17 +48,11 @@ CaseResult run_case(const Study& study, const StudyCase& c, const StudyRunOption
     r.message = std::string("internal error (please report): ") + e.what();
     return r;
   }
-  std::vector<std::string> failures;
-  for (const RunResult* run : run_results(p))
-    if (!run->ok()) failures.push_back(run->message);
-  // The prediction's warnings name each failed maneuver; use them as the reason.
-  if (!failures.empty()) {
+  if (const auto failures = failed_runs(p); !failures.empty()) {
     r.status = "failed";
-    std::vector<std::string> reasons;
-    for (const auto& w : p.warnings)
-      if (w.find(" failed: ") != std::string::npos) reasons.push_back(w);
-    if (reasons.empty()) reasons = failures;
-    r.message = fmt::format("{} maneuver{} failed; first: {}", failures.size(), failures.size() == 1 ? "" : "s", reasons.front());
+    r.message = fmt::format("{} maneuver{} failed; first: {} failed: {}", failures.size(),
+                            failures.size() == 1 ? "" : "s", failures.front().maneuver,
+                            failures.front().result->message);
   } else {
     r.status = "ok";
   }

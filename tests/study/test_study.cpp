@@ -71,7 +71,8 @@ options.classic = true
   EXPECT_NEAR(b.ship.steering.rate, units::rad(2.5), 1e-12);
   EXPECT_NEAR(coefficient(b, Coef::NRDOT), 82.9e-5, 1e-15);  // the base value
   EXPECT_EQ(b.options.integrator.kind, IntegratorKind::Classic);
-  EXPECT_EQ(b.options.initial_rudder, InitialRudder::NeutralRounded);
+  EXPECT_EQ(b.options.initial_rudder, InitialRudder::Neutral);  // the computed start (docs/model.md section 8)
+  EXPECT_EQ(b.options.printed_distances, PrintedDistances::Truncated);
 }
 
 TEST(StudyFile, StudyManeuversReplaceTheBaseFilesAndCasesCanChangeThem) {

@@ -27,11 +27,30 @@ struct IntegratorOptions {
 /// Why a run stopped. `Diverged` is a numerical failure: see RunResult::message.
 enum class RunStatus { EventReached, TimeLimit, ConditionMet, Diverged };
 
+/// How a maneuver ended. Decided once, by the maneuver that ran (run_until gives the
+/// default from the status; a maneuver planned to end on its duration calls
+/// complete_on_time_limit), and read by every writer: results.json's run.status, the
+/// reports, studies.
+enum class Outcome {
+  Completed,    ///< reached its event or steady state, or ran its planned duration
+  TimeLimited,  ///< a run meant to end on an event (a turn's heading change) ran out of time
+  Failed,       ///< the simulation diverged: RunResult::message says when, where and why
+};
+
+/// "completed", "time_limit" or "failed" (results.json's run.status).
+const char* outcome_name(Outcome outcome);
+
 struct RunResult {
   RunStatus status = RunStatus::TimeLimit;
   double t = 0;         ///< time at which the run stopped [s]
   std::string message;  ///< for Diverged: time, state, likely cause
-  bool ok() const { return status != RunStatus::Diverged; }
+  Outcome outcome = Outcome::TimeLimited;
+  bool ok() const { return outcome != Outcome::Failed; }
+  /// For a maneuver that ends on its duration (zig-zag, spiral, pull-out, reverse
+  /// spiral): running out of time is completion.
+  void complete_on_time_limit() {
+    if (outcome == Outcome::TimeLimited) outcome = Outcome::Completed;
+  }
 };
 
 /// g(t, x): an event happens when g goes from < 0 to >= 0 (a witness function).
