@@ -63,6 +63,8 @@ add_library(shipman
   src/report/plots.cpp
   src/report/html_report.cpp
   src/prediction.cpp
+  src/output_set.cpp
+  src/report/prediction_outputs.cpp
   src/imo_runs.cpp
   src/analysis/imo.cpp
   src/study/study_file.cpp

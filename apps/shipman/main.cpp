@@ -9,17 +9,14 @@
 #include <fmt/format.h>
 #include <iostream>
 #include <sstream>
-#include <thread>
 
-#include "shipman/core/atomic_file.hpp"
 #include "shipman/core/errors.hpp"
 #include "shipman/core/large_blocks.hpp"
 #include "shipman/core/units.hpp"
-#include "shipman/io/history_csv.hpp"
 #include "shipman/io/results_json.hpp"
 #include "shipman/io/ship_file.hpp"
 #include "shipman/prediction.hpp"
-#include "shipman/report/html_report.hpp"
+#include "shipman/report/prediction_outputs.hpp"
 #include "shipman/report/text_report.hpp"
 #include "study_command.hpp"
 
@@ -103,8 +100,6 @@ Interpolation interpolation_from(const std::string& name) {
     if (interpolation_name(m) == name) return m;
   throw InputError({{"", 0, "--interpolation", fmt::format("unknown method \"{}\"", name)}});
 }
-
-std::string angle_tag(double radians) { return fmt::format("{:+.1f}", units::deg(radians)); }
 
 int run_predict(const PredictArgs& a) {
   ShipFile file = load_ship_file(a.ship_file);
@@ -218,66 +213,16 @@ int run_predict(const PredictArgs& a) {
                                        imo_table(*p.imo, p.ship.display.imperial)));
     return failed ? kManeuverFailed : kOk;
   }
-  const std::string report = text_report(p);
-  const auto json = results_json(p);
-
   if (a.output_dir.empty()) {
-    std::cout << (a.json ? json.dump(2) + "\n" : report);
+    std::cout << (a.json ? results_json(p).dump(2) + "\n" : text_report(p));
   } else {
-    namespace fs = std::filesystem;
-    const fs::path dir(a.output_dir);
-    std::error_code ec;
-    fs::create_directories(dir, ec);
-    if (ec) throw OutputError(fmt::format("cannot create output directory {}: {}", dir.string(), ec.message()));
-    // The text outputs are one OutputFiles set: rendered in pieces on up to 4 threads,
-    // written to temporary files, and renamed over the previous ones once all are written.
-    std::vector<std::pair<fs::path, PiecewiseContent>> files;
-    auto add = [&](std::string name, PiecewiseContent content) {
-      // Two maneuvers with the same name (the same zig-zag twice) get _2, _3, ...
-      const auto stem = fs::path(name).stem().string(), ext = fs::path(name).extension().string();
-      for (int k = 2; std::any_of(files.begin(), files.end(), [&](const auto& f) { return f.first == dir / name; }); ++k)
-        name = fmt::format("{}_{}{}", stem, k, ext);
-      files.emplace_back(dir / name, std::move(content));
-    };
-    auto whole = [](std::function<void(std::string&)> render) {
-      return PiecewiseContent{1, [render](std::size_t, std::string& text) { render(text); }};
-    };
-    add("report.txt", whole([&](std::string& text) { text += report; }));
-    add("results.json", whole([&](std::string& text) { text += json.dump(1) + "\n"; }));
-    for (const auto& t : p.turning_circles)
-      add(fmt::format("turning_{}.csv", angle_tag(t.run.command)), history_csv_pieces(t.run.trajectory));
-    for (const auto& z : p.zigzags)
-      add(fmt::format("zigzag_{:g}_{:g}_{}.csv", std::round(units::deg(z.run.spec.rudder) * 1e6) / 1e6,
-                      std::round(units::deg(z.run.spec.heading) * 1e6) / 1e6,
-                      z.run.spec.first_side < 0 ? "starboard" : "port"),
-          history_csv_pieces(z.run.trajectory));
-    if (p.spiral) add("spiral.csv", history_csv_pieces(p.spiral->run.trajectory));
-    for (const auto& r : p.pull_outs)
-      add(fmt::format("pull_out_{}.csv", angle_tag(r.run.rudder)), history_csv_pieces(r.run.trajectory));
-    if (p.reverse_spiral) add("reverse_spiral.csv", history_csv_pieces(p.reverse_spiral->trajectory));
-    std::vector<fs::path> drawn;
-    {
-      // An interrupt while writing takes effect after the last rename: DIR holds either
-      // the previous outputs or this run's, never a mix.
-      const DeferredSignals defer;
-      OutputFiles outputs;
-      outputs.add(files, std::clamp(std::thread::hardware_concurrency(), 1u, 4u));
-      outputs.commit();
-      // The plots and report.html come after the text outputs: a plotting failure (a
-      // PLplot driver missing, say) leaves those written and complete (docs/plots.md).
-      try {
-        if (!a.no_plots) write_plots_and_html_report(p, dir, drawn);
-      } catch (const OutputError& e) {
-        throw OutputError(fmt::format("{}\n(report.txt, results.json and the CSV histories were written to {}; "
-                                      "report.html and the plots were not all written)",
-                                      e.what(), dir.string()));
-      }
-    }
+    const WrittenOutputs written = write_prediction_outputs(p, a.output_dir, {.plots = !a.no_plots});
     if (!a.quiet) {
-      std::cerr << fmt::format("shipman: wrote {} files to {}/:", files.size() + drawn.size(), dir.string());
-      for (const auto& f : files) std::cerr << " " << f.first.filename().string();
+      std::cerr << fmt::format("shipman: wrote {} files to {}/:", written.text.size() + written.plots.size(),
+                               a.output_dir);
+      for (const auto& f : written.text) std::cerr << " " << f.filename().string();
       if (!a.no_plots) std::cerr << " report.html; plots (.svg .png .pdf):";
-      for (const auto& f : drawn)
+      for (const auto& f : written.plots)
         if (f.extension() == ".svg") std::cerr << " " << f.stem().string();
       std::cerr << "\n";
     }
