@@ -127,3 +127,5 @@ add_test(NAME cli.study.jobs_shards_merge
 
 # Plots and HTML report (issue 3)
 add_subdirectory(report)
+add_test(NAME repo.self_contained COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/repo/self_contained.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(repo.self_contained PROPERTIES SKIP_RETURN_CODE 77)

@@ -38,7 +38,7 @@ struct PredictionSpec {
 /// either side and a reverse spiral from -0.7 to 0.7 deg/s.
 PredictionSpec standard_1965_spec();
 
-/// The rudder angle every maneuver starts from (MODEL.md section 8).
+/// The rudder angle every maneuver starts from (docs/model.md section 8.3).
 enum class InitialRudder {
   Neutral,         ///< the exact root of f3 = 0 on the straight course
   NeutralRounded,  ///< that root rounded to 0.1 deg, as XPMC printed and used it (1.2 deg)

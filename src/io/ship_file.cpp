@@ -46,7 +46,7 @@ class Diagnostics {
 };
 
 /// The largest magnitude of each coefficient in the two published MARINER sets (the 1965
-/// report's, shared/spec/reference/mariner_coefficients.csv, and the Hy-5 set,
+/// report's, tests/golden/data/mariner_coefficients.csv, and the Hy-5 set,
 /// mariner_hy5.csv), in units of 1e-5: a yardstick for "far outside published sets".
 constexpr std::pair<Coef, double> kPublishedMagnitude[] = {
     {Coef::XUDOT, 840}, {Coef::XU, 184}, {Coef::XUU, 110}, {Coef::XUUU, 215}, {Coef::XVV, 899},

@@ -36,7 +36,7 @@ Forces AbkowitzModel::forces(double du, double v, double r, double d) const {
 std::array<double, 3> AbkowitzModel::accelerations(double u, double v, double r,
                                                    double delta) const {
   using enum Coef;
-  // Reference speed of the non-dimensionalisation (MODEL.md section 2).
+  // Reference speed of the non-dimensionalisation (docs/model.md section 2).
   const double ref = scaling_ == SpeedScaling::ForwardSpeed ? u : std::hypot(u, v);
   const double inv = 1.0 / ref;
   const Forces f = forces((u - u0_) * inv, v * inv, r * length_ * inv, delta);

@@ -1,6 +1,6 @@
-// Golden tests: the report's page 3 (reference/stability.csv) from the input coefficients
-// (reference/mariner_coefficients.csv, the report's page 56), and Table 4
-// (reference/stability_variants.csv). Tolerance: half a unit of the last printed digit.
+// Golden tests: the report's page 3 (tests/golden/data/stability.csv) from the input
+// coefficients (data/mariner_coefficients.csv, the report's page 56), and Table 4
+// (data/stability_variants.csv). Tolerance: half a unit of the last printed digit.
 
 #include <gtest/gtest.h>
 
@@ -75,7 +75,7 @@ TEST(GoldenStability, Table4VariantsCriterion) {
 }
 
 TEST(GoldenShipFile, BundledHy5MarinerCarriesTheReferenceSet) {
-  // reference/mariner_hy5.csv and mariner_hy5_ship.csv: every coefficient (X ones given,
+  // tests/golden/data/mariner_hy5.csv and mariner_hy5_ship.csv: every coefficient (X ones given,
   // not fitted), and the particulars, exactly as typed into data/ships/mariner-hy5.toml.
   const ShipFile f = load_ship_file(std::string(SHIPMAN_SOURCE_DIR) + "/data/ships/mariner-hy5.toml");
   std::size_t compared = 0;

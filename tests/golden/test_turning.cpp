@@ -1,6 +1,7 @@
 // Golden test: the report's page 4, the two 35 deg rows of the turning-circle parameter
-// table (reference/turning_35deg.csv), with `--classic` (the 1965 integrator, events at
-// the first step reached, the rudder starting at the neutral angle as printed, 1.2 deg).
+// table (tests/golden/data/turning_35deg.csv), with `--classic` (the 1965 integrator,
+// events at the first step reached, the rudder starting at the neutral angle as printed,
+// 1.2 deg).
 //
 // Two levels:
 //  1. issue 2's tolerances: 3 ft, 1 s, 0.1 deg, 0.02 kn;

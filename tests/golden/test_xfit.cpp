@@ -1,6 +1,6 @@
 // Golden test: the report's page 2 (X coefficients from EHP and open-water data),
-// reference/xfit.csv. The report does not say how it read the open-water curves; shipman
-// uses a least-squares quartic in J^2 (docs/propulsion.md). Tolerances are those of
+// tests/golden/data/xfit.csv. The report does not say how it read the open-water
+// curves; shipman uses a least-squares quartic in J^2 (docs/propulsion.md). Tolerances are those of
 // issue 2: 0.5 % on every force and X' column, 0.1 rpm, 0.5e-5 on XU, XUU, XUUU. A cell
 // whose printed value is zero is compared with an absolute tolerance of 0.01 printed
 // units (X at u0 is zero by construction), and so is the faired value at u0, which is the
@@ -60,7 +60,7 @@ TEST(GoldenXFit, Page2EveryRowWithinTolerance) {
 }
 
 TEST(GoldenXFit, FittedCoefficientsWithinHalfE5) {
-  // reference/stability.csv: XU = -120.0, XUU = 45.0, XUUU = -10.3 (e-5), page 2 bottom.
+  // tests/golden/data/stability.csv: XU = -120.0, XUU = 45.0, XUUU = -10.3 (e-5), page 2 bottom.
   const XFitResult fit = mariner_fit();
   const auto table = reference_table("stability.csv");
   std::map<std::string, double> ref;

@@ -1,5 +1,5 @@
 // Integrators: the classic step's order of operations, Dormand-Prince accuracy, located
-// events, and convergence on the real maneuver (MODEL.md section 5).
+// events, and convergence on the real maneuver (docs/model.md section 5).
 
 #include <gtest/gtest.h>
 

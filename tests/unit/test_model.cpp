@@ -1,4 +1,4 @@
-// The Abkowitz model: every term of f1, f2, f3 (MODEL.md section 3), cross-checked
+// The Abkowitz model: every term of f1, f2, f3 (docs/model.md section 3), cross-checked
 // against an independent evaluation from a table of monomials, and the solution for
 // the accelerations (section 4).
 
@@ -13,7 +13,7 @@ using namespace shipman;
 
 namespace {
 
-// (identifier, power of du, v, r, delta) for every monomial of MODEL.md section 3.
+// (identifier, power of du, v, r, delta) for every monomial of docs/model.md section 3.2.
 struct Monomial {
   Coef c;
   int du, v, r, d;
@@ -119,5 +119,5 @@ TEST(AbkowitzModel, NeutralRudderHoldsTheYawMoment) {
   const AbkowitzModel m(c, 160.9, 7.7, SpeedScaling::ForwardSpeed);
   const double d = m.neutral_rudder();
   EXPECT_NEAR(m.forces(0, 0, 0, d).N, 0.0, 1e-18);
-  EXPECT_NEAR(d * 180 / 3.141592653589793, 1.156, 0.001);  // MODEL.md section 8: 1.16 deg
+  EXPECT_NEAR(d * 180 / 3.141592653589793, 1.156, 0.001);  // docs/model.md section 8.3: 1.156 deg
 }

@@ -1,4 +1,4 @@
-// Steering gear (MODEL.md section 8).
+// Steering gear (docs/model.md section 8).
 
 #include <gtest/gtest.h>
 

@@ -5,7 +5,7 @@
 using namespace shipman;
 
 TEST(Units, ReportConstantsAgreeWithExactDefinitions) {
-  // The report uses 1 kn = 1.6878 ft/s and 1 hp = 550 ft lb/s (MODEL.md section 1).
+  // The report uses 1 kn = 1.6878 ft/s and 1 hp = 550 ft lb/s (docs/conventions.md, Units).
   EXPECT_NEAR(units::kKnot / units::kFoot, 1.6878, 1e-4);
   EXPECT_NEAR(units::kHorsepower, 745.69987, 1e-4);
   // Sea water 1.9905 slug/ft^3 is 1025.9 kg/m^3.

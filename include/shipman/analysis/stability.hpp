@@ -1,5 +1,5 @@
 #pragma once
-/// Linear stability on a straight course: MODEL.md section 7, the report's (9), (24), (25).
+/// Linear stability on a straight course: docs/model.md section 7, the report's (9), (24), (25).
 
 #include "shipman/model/coefficients.hpp"
 

@@ -1,6 +1,6 @@
 #pragma once
 /// The ship's state in the horizontal plane and recorded trajectories.
-/// Axes and signs: MODEL.md section 1 (docs/conventions.md). SI units, radians.
+/// Axes and signs: docs/conventions.md (docs/model.md section 1). SI units, radians.
 
 #include <array>
 #include <cmath>

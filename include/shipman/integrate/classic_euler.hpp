@@ -1,5 +1,5 @@
 #pragma once
-/// The 1965 program's time step (MODEL.md section 5, the report's (13), (16), (17)):
+/// The 1965 program's time step (docs/model.md section 5.1, the report's (13), (16), (17)):
 /// a semi-implicit Euler step in exactly this order:
 ///   1. accelerations from u(t), v(t), r(t) and the rudder at the END of the step;
 ///   2. new velocities u, v, r = old + dt * accelerations;

@@ -1,5 +1,5 @@
 #pragma once
-/// The standard maneuvers (MODEL.md section 9) as rudder-order programs run on the
+/// The standard maneuvers (docs/model.md section 9) as rudder-order programs run on the
 /// simulator. Each returns the recorded trajectory and how the run ended; the measures
 /// (advance, overshoot ...) are computed from the trajectory by shipman/analysis.
 
@@ -15,7 +15,7 @@
 namespace shipman {
 
 /// What every maneuver needs: the model, the steering gear and the integrator, and the
-/// initial condition of MODEL.md section 8 (straight course at u0, rudder at neutral).
+/// initial condition of docs/model.md section 8.3 (straight course at u0, rudder at neutral).
 struct ManeuverContext {
   const AbkowitzModel* model = nullptr;
   SteeringGear gear;
@@ -51,7 +51,7 @@ struct ZigzagRun {
 };
 ZigzagRun run_zigzag(const ManeuverContext& ctx, const ZigzagSpec& spec);
 
-/// Spiral: rudder from DSM1 down to DSM4 and back in steps DSMD1..3 (MODEL.md section 9).
+/// Spiral: rudder from DSM1 down to DSM4 and back in steps DSMD1..3 (docs/model.md section 9.3).
 /// A step is steady when, over the last `steady_window` seconds (after the rudder has
 /// reached its angle), the yaw rate changed by less than `yaw_rate_tolerance` and the
 /// total speed by less than `speed_tolerance` (docs/maneuvers.md).

@@ -1,5 +1,5 @@
 #pragma once
-/// The nonlinear Abkowitz model of MODEL.md sections 2-4: every term of f1, f2, f3.
+/// The nonlinear Abkowitz model of docs/model.md sections 2-4: every term of f1, f2, f3.
 /// The model is const; simulators only change state.
 
 #include <array>
@@ -12,7 +12,7 @@
 
 namespace shipman {
 
-/// Non-dimensional forces f1, f2, f3 (MODEL.md section 3).
+/// Non-dimensional forces f1, f2, f3 (docs/model.md section 3).
 struct Forces {
   double X = 0, Y = 0, N = 0;
 };
@@ -35,7 +35,7 @@ class AbkowitzModel {
   StateVector rates(const StateVector& x, double delta) const;
 
   /// Rudder angle [rad] that holds the yaw moment on a straight course at u0 with
-  /// v = r = 0: the root of f3(0, 0, 0, delta) = 0 nearest zero (MODEL.md section 8).
+  /// v = r = 0: the root of f3(0, 0, 0, delta) = 0 nearest zero (docs/model.md section 8.3).
   double neutral_rudder() const;
 
   /// Straight-course equilibrium at u = u0, r = 0: the lateral velocity v [m/s] and rudder

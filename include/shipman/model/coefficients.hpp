@@ -1,6 +1,6 @@
 #pragma once
 /// The non-dimensional coefficients of the Abkowitz model, by the identifiers of
-/// MODEL.md section 3 (one monomial coefficient per term; rigid-body terms included).
+/// docs/model.md section 3 (one monomial coefficient per term; rigid-body terms included).
 /// Values are stored as plain non-dimensional numbers (840e-5, not 840).
 
 #include <array>
@@ -43,7 +43,7 @@ std::array<std::vector<Coef>, 3> coefficients_by_equation();
 /// The coefficient with that identifier, or nothing.
 std::optional<Coef> coefficient_from_name(std::string_view name);
 
-/// A full coefficient set; a coefficient that is not given is 0 (MODEL.md section 3).
+/// A full coefficient set; a coefficient that is not given is 0 (docs/model.md section 3).
 struct Coefficients {
   std::array<double, kCoefficientCount> value{};
   double& operator[](Coef c) { return value[static_cast<std::size_t>(c)]; }

@@ -27,7 +27,7 @@ struct Particulars {
   std::optional<double> area_ratio;          ///< projected / disc area, printed only
 };
 
-/// How the engine responds to a change of speed during a maneuver (MODEL.md section 6.3).
+/// How the engine responds to a change of speed during a maneuver (docs/model.md section 6.3).
 struct PowerPlant {
   bool constant_rpm = false;     ///< n = n0 throughout
   double torque_exponent = -1;   ///< TYPE: Q/Q0 = (n/n0)^TYPE; -1 turbine, 0 diesel
@@ -38,7 +38,7 @@ struct OpenWaterCurves {
   std::vector<double> J, KT, KQ;
 };
 
-/// Resistance and propulsion data for the X-coefficient fit (MODEL.md section 6).
+/// Resistance and propulsion data for the X-coefficient fit (docs/model.md section 6).
 struct PropulsionData {
   std::vector<double> speeds;            ///< ship speeds of the EHP table [m/s], increasing
   std::vector<double> effective_power;   ///< EHP at those speeds [W]
@@ -54,11 +54,11 @@ struct PropulsionData {
 
 /// How the steering gear follows an order.
 enum class SteeringModel {
-  ConstantRate,  ///< 1965: constant rate after the time lag, then held (MODEL.md section 8)
+  ConstantRate,  ///< 1965: constant rate after the time lag, then held (docs/model.md section 8.1)
   Servo,         ///< first-order servo, rate-limited: delta' = clamp((delta_c - delta)/T, +-rate)
 };
 
-/// Steering gear (MODEL.md section 8).
+/// Steering gear (docs/model.md section 8).
 struct SteeringGear {
   double rate = 0;       ///< rudder rate [rad/s], > 0
   double time_lag = 0;   ///< delay between order and motion [s], >= 0
@@ -67,13 +67,13 @@ struct SteeringGear {
   double servo_time_constant = 1.0;  ///< T of the servo [s], > 0
 };
 
-/// Which speed the model is made non-dimensional by (MODEL.md section 2).
+/// Which speed the model is made non-dimensional by (docs/model.md section 2).
 enum class SpeedScaling {
   ForwardSpeed,  ///< u, as in 1965: v' = v/u, du' = (u-u0)/u
   TotalSpeed,    ///< U = sqrt(u^2+v^2), as in later PMM sets: v' = v/U, du' = (u-u0)/U
 };
 
-/// The straight course every maneuver starts from (MODEL.md section 8; issue 5).
+/// The straight course every maneuver starts from (docs/model.md section 8.3; issue 5).
 enum class InitialCondition {
   NeutralRudder,        ///< u = u0, v = r = 0, rudder holding the yaw moment (1965)
   StraightEquilibrium,  ///< u = u0, r = 0, v and rudder from f2 = f3 = 0

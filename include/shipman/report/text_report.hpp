@@ -1,6 +1,6 @@
 #pragma once
-/// The prediction report in the layout of the 1965 report's pages 1-10
-/// (shared/spec/report-layout.md), in the ship file's units (docs/report.md).
+/// The prediction report in the layout of the 1965 report's pages 1-10 and the pages
+/// shipman adds after them, in the ship file's units (docs/report.md).
 
 #include <string>
 
