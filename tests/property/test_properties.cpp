@@ -1,4 +1,4 @@
-// Properties that must hold whatever the data (STYLE.md, Tests): mirror symmetry,
+// Properties that must hold whatever the data (the house style: docs/conventions.md): mirror symmetry,
 // rotation invariance, straight running, plant independence of the path, and
 // cross-checks between independent computations of the same steady turn.
 

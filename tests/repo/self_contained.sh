@@ -38,7 +38,7 @@ if [ ! -s "$files" ]; then
 fi
 
 # Written so that this file does not match itself.
-forbidden='shared/spe[c]|MODEL[.]md|report-layout[.]md'
+forbidden='shared/spe[c]|MODEL[.]md|report-layout[.]md|STYLE[.]md|DEVELOPERS[.]md|[.][.]/shared/'
 problems=0
 
 # 1. Citations of the working copy, in every tracked text file (binary files skipped).

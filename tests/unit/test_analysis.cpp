@@ -1,4 +1,4 @@
-// Analysis on synthetic trajectories with known answers (STYLE.md, Tests).
+// Analysis on synthetic trajectories with known answers (the house style: docs/conventions.md).
 
 #include <gtest/gtest.h>
 
