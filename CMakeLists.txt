@@ -60,7 +60,16 @@ add_library(shipman
   src/io/toml_text.cpp
   src/io/history_csv.cpp
   src/report/text_report.cpp
-  src/report/plots.cpp
+  src/report/figure.cpp
+  src/report/figure_parts.cpp
+  src/report/turning_figure.cpp
+  src/report/zigzag_figure.cpp
+  src/report/spiral_figure.cpp
+  src/report/pull_out_figure.cpp
+  src/report/speed_figure.cpp
+  src/report/prediction_figures.cpp
+  src/report/plplot_renderer.cpp
+  src/report/figure_files.cpp
   src/report/html_report.cpp
   src/prediction.cpp
   src/imo_runs.cpp
