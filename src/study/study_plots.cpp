@@ -182,11 +182,7 @@ std::vector<Figure> overlay_figures(const StudyResults& r) {
       if (name.empty())
         name = fmt::format("{:g}_{:g}_{}", std::round(units::deg(z.run.spec.rudder) * 1e6) / 1e6,
                            std::round(units::deg(z.run.spec.heading) * 1e6) / 1e6, z.run.spec.first_side < 0 ? "starboard" : "port");
-      ZigzagSeries s;
-      s.name = c->name;
-      s.trajectory = z.run.trajectory;
-      s.heading = z.run.spec.heading;
-      s.execute_times = z.run.execute_times;
+      ZigzagSeries s{c->name, z.run.trajectory, z.run.spec.heading, z.run.execute_times, std::nullopt};
       if (z.run.result.ok()) s.measures = z.measures;
       series.push_back(std::move(s));
       speed.push_back({c->name, z.run.trajectory});

@@ -7,6 +7,7 @@
 /// of docs/conventions.md: rudder positive to port, heading, yaw rate and transfer
 /// positive to starboard. Nothing here needs PLplot.
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,13 +25,14 @@ struct Prediction;
 PlotSettings plot_settings(const Prediction& p);
 
 // ---------------------------------------------------------------------------------------
-// Series.
+// Series. A series refers to its trajectory, never copies it: the trajectory must outlive
+// the builder's call (the figure built holds only its own curves).
 
 /// A turning circle; `parameters` supplies the printed advance, transfer (90 deg) and
 /// tactical diameter (the marks are placed on the track itself).
 struct TurningSeries {
   std::string name;
-  Trajectory trajectory;
+  std::reference_wrapper<const Trajectory> trajectory;
   std::optional<TurningParameters> parameters;
 };
 
@@ -38,7 +40,7 @@ struct TurningSeries {
 /// rudder orders) and `measures` for the overshoots.
 struct ZigzagSeries {
   std::string name;
-  Trajectory trajectory;
+  std::reference_wrapper<const Trajectory> trajectory;
   double heading = 0;
   std::vector<double> execute_times;
   std::optional<ZigzagMeasures> measures;
@@ -59,14 +61,14 @@ struct ReverseSpiralSeries {
 /// A pull-out: the whole run and when the rudder was returned [s].
 struct PullOutSeries {
   std::string name;
-  Trajectory trajectory;
+  std::reference_wrapper<const Trajectory> trajectory;
   double t_release = 0;
 };
 
 /// Any time history (speed loss).
 struct TimeSeries {
   std::string name;
-  Trajectory trajectory;
+  std::reference_wrapper<const Trajectory> trajectory;
 };
 
 /// What the spiral plot shows against the rudder angle.
