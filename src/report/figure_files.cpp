@@ -1,21 +1,28 @@
-// Writing figures to files (shipman/report/plots.hpp): each file is drawn into a temporary
-// beside its target and renamed over it. temporary_for() and rename_into_place() are the
-// two steps a run's OutputFiles set (core/atomic_file.hpp) can take over. No PLplot here:
-// plplot_renderer.cpp draws.
+// Writing figures to files (shipman/report/plots.hpp). A PNG or PDF is drawn into a
+// temporary beside its target (temporary_for) and renamed over it (rename_into_place); an
+// SVG is drawn into a scratch file beside its target, completed in memory and written by
+// write_file_atomically. Those are the three steps a run's OutputFiles set
+// (core/atomic_file.hpp) can take over: reserve(target), commit(), add(target, svg).
+// No PLplot here: plplot_renderer.cpp draws.
+
+#include "shipman/report/plots.hpp"
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
 #include <sstream>
+#include <string>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <vector>
 
 #include "report/plplot_renderer.hpp"
 #include "shipman/core/atomic_file.hpp"
 #include "shipman/core/errors.hpp"
 #include "shipman/prediction.hpp"
-#include "shipman/report/plots.hpp"
 
 namespace shipman {
 namespace fs = std::filesystem;

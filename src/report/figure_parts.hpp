@@ -3,7 +3,6 @@
 // trajectory, subtitles; private to src/report/*_figure(s).cpp. No PLplot.
 
 #include <algorithm>
-#include <optional>
 #include <string>
 
 #include "shipman/core/state.hpp"
