@@ -1,5 +1,5 @@
-// Plots of a study: overlays of the cases' maneuvers (shipman/report/plots.hpp builds
-// the figures) and histograms of Monte-Carlo parameters. Plotting is optional: any
+// Plots of a study: overlays of the cases' maneuvers (shipman/report/maneuver_figures.hpp
+// builds the figures) and histograms of Monte-Carlo parameters. Plotting is optional: any
 // failure is returned as a message, never thrown.
 
 #include <algorithm>
