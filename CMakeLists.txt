@@ -1,6 +1,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(shipman VERSION 0.1.0 LANGUAGES CXX
         DESCRIPTION "Prediction of standard maneuvers of surface ships (successor of DTMB XPMC, 1965)")
+include(GNUInstallDirs)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -16,14 +17,18 @@ option(SHIPMAN_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
 option(SHIPMAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SHIPMAN_FUZZ "Build the libFuzzer targets under fuzz/ (needs Clang)" OFF)
 
+# Dependencies. The engine's public headers need only nlohmann_json; fmt and toml++ are
+# linked privately (and so are needed at link time by users of the static engine, which the
+# installed shipmanConfig.cmake and shipman-engine.pc provide); Eigen and Boost.Odeint are
+# header-only and used inside the .cpp files only. PLplot is the plots library's alone.
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+find_package(tomlplusplus CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
-pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++ plplot)
+pkg_check_modules(SHIPMAN_PLPLOT REQUIRED IMPORTED_TARGET plplot-c++ plplot)
 
 add_library(shipman_warnings INTERFACE)
 target_compile_options(shipman_warnings INTERFACE -Wall -Wextra -Wpedantic)
@@ -39,7 +44,16 @@ if(SHIPMAN_FUZZ)
   target_compile_options(shipman_warnings INTERFACE -fsanitize=fuzzer-no-link)
 endif()
 
-add_library(shipman
+# The libraries (docs/library.md). Two static libraries, so that a program that does not
+# plot does not link PLplot:
+#   shipman::engine  model, maneuvers, analysis, ship and study files, results JSON/CSV,
+#                    the text report, the prediction, IMO, studies (no plots);
+#   shipman::plots   PLplot figures, the HTML report with its inlined plots, study plots;
+#   shipman::shipman both, for existing users.
+# Static, not shared: no ABI to keep stable across 0.x versions, no rpath to manage, and the
+# CLI and benchmarks keep today's non-PIC code; a consumer pays only fmt and toml++ at link
+# time, which find_package(shipman) and pkg-config name for it. One source file per line.
+set(SHIPMAN_ENGINE_SOURCES
   src/core/errors.cpp
   src/core/units.cpp
   src/core/state.cpp
@@ -60,8 +74,6 @@ add_library(shipman
   src/io/toml_text.cpp
   src/io/history_csv.cpp
   src/report/text_report.cpp
-  src/report/plots.cpp
-  src/report/html_report.cpp
   src/prediction.cpp
   src/imo_runs.cpp
   src/analysis/imo.cpp
@@ -69,21 +81,41 @@ add_library(shipman
   src/study/study_run.cpp
   src/study/metrics.cpp
   src/study/study_summary.cpp
-  src/study/study_plots.cpp
   src/study/study_text.cpp
 )
-add_library(shipman::shipman ALIAS shipman)
-target_include_directories(shipman PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+set(SHIPMAN_PLOTS_SOURCES
+  src/report/plots.cpp
+  src/report/html_report.cpp
+  src/study/study_plots.cpp
+)
+
+add_library(shipman_engine STATIC ${SHIPMAN_ENGINE_SOURCES})
+add_library(shipman::engine ALIAS shipman_engine)
+set_target_properties(shipman_engine PROPERTIES EXPORT_NAME engine)
+target_compile_features(shipman_engine PUBLIC cxx_std_20)
+target_include_directories(shipman_engine
+  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(shipman
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::TOMLPP fmt::fmt Boost::boost shipman_warnings)
-target_link_libraries(shipman PRIVATE PkgConfig::PLPLOT)
+target_link_libraries(shipman_engine
+  PUBLIC nlohmann_json::nlohmann_json
+  PRIVATE tomlplusplus::tomlplusplus fmt::fmt
+          $<BUILD_INTERFACE:Eigen3::Eigen> $<BUILD_INTERFACE:Boost::boost> $<BUILD_INTERFACE:shipman_warnings>)
+
+add_library(shipman_plots STATIC ${SHIPMAN_PLOTS_SOURCES})
+add_library(shipman::plots ALIAS shipman_plots)
+set_target_properties(shipman_plots PROPERTIES EXPORT_NAME plots)
+target_include_directories(shipman_plots PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(shipman_plots
+  PUBLIC shipman_engine
+  PRIVATE PkgConfig::SHIPMAN_PLPLOT fmt::fmt $<BUILD_INTERFACE:shipman_warnings>)
+
+add_library(shipman INTERFACE)
+add_library(shipman::shipman ALIAS shipman)
+target_link_libraries(shipman INTERFACE shipman_engine shipman_plots)
 
 add_executable(shipman_cli apps/shipman/main.cpp apps/shipman/study_command.cpp)
 set_target_properties(shipman_cli PROPERTIES OUTPUT_NAME shipman)
-target_link_libraries(shipman_cli PRIVATE shipman::shipman CLI11::CLI11 fmt::fmt shipman_warnings)
+target_link_libraries(shipman_cli PRIVATE shipman::plots CLI11::CLI11 fmt::fmt shipman_warnings)
 
 if(SHIPMAN_BUILD_TESTS)
   enable_testing()

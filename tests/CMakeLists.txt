@@ -14,7 +14,8 @@ add_executable(shipman_tests
   property/test_properties.cpp
   property/test_modern_maneuvers.cpp
 )
-target_link_libraries(shipman_tests PRIVATE shipman::shipman GTest::gtest_main shipman_warnings)
+# The engine alone: these tests never plot, so they also prove it links without PLplot.
+target_link_libraries(shipman_tests PRIVATE shipman::engine Eigen3::Eigen GTest::gtest_main shipman_warnings)
 target_compile_definitions(shipman_tests PRIVATE
   SHIPMAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SHIPMAN_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden/data")
@@ -99,7 +100,7 @@ add_test(NAME cli.outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/outputs.sh ${S
 
 # Studies (issue 4)
 add_executable(shipman_study_tests study/test_study.cpp study/test_findings.cpp)
-target_link_libraries(shipman_study_tests PRIVATE shipman::shipman GTest::gtest_main shipman_warnings)
+target_link_libraries(shipman_study_tests PRIVATE shipman::engine GTest::gtest_main shipman_warnings)
 target_compile_definitions(shipman_study_tests PRIVATE
   SHIPMAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SHIPMAN_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden/data")

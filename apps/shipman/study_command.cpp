@@ -14,6 +14,7 @@
 #include "shipman/core/errors.hpp"
 #include "shipman/study/results.hpp"
 #include "shipman/study/study.hpp"
+#include "shipman/study/study_plots.hpp"
 
 namespace shipman::cli {
 namespace {

@@ -10,7 +10,7 @@
 #include "shipman/core/errors.hpp"
 #include "shipman/core/units.hpp"
 #include "shipman/report/plots.hpp"
-#include "shipman/study/results.hpp"
+#include "shipman/study/study_plots.hpp"
 
 namespace shipman {
 namespace {

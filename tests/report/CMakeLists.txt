@@ -2,7 +2,7 @@
 # files `shipman predict -o` writes, checked as a reader gets them (SVG parsed, PNG
 # decoded, report.html rendered in headless Chromium; docs/plots.md).
 add_executable(shipman_report_tests test_plots.cpp test_html_report.cpp)
-target_link_libraries(shipman_report_tests PRIVATE shipman::shipman GTest::gtest_main fmt::fmt shipman_warnings)
+target_link_libraries(shipman_report_tests PRIVATE shipman::plots GTest::gtest_main fmt::fmt shipman_warnings)
 target_compile_definitions(shipman_report_tests PRIVATE SHIPMAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(shipman_report_tests TEST_PREFIX "report." DISCOVERY_TIMEOUT 60)
 

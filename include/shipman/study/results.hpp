@@ -143,15 +143,6 @@ StudyResults merge_study_results(const std::vector<std::pair<std::string, StudyR
 std::vector<std::filesystem::path> write_study_summary(const StudyResults& results,
                                                        const std::filesystem::path& dir);
 
-/// Plots of a complete study into dir / "plots": overlays of every case (turning circles,
-/// zig-zags, spirals r and L/R, speed, rpm against speed) when the predictions were kept,
-/// and histograms of `results.histograms` for Monte-Carlo. Never throws: when plotting is
-/// unavailable the reason is returned in `problem` and nothing else fails.
-struct StudyPlots {
-  std::vector<std::filesystem::path> written;
-  std::string problem;  ///< "" when every plot was written
-};
-StudyPlots write_study_plots(const StudyResults& results, const std::filesystem::path& dir,
-                             const std::vector<std::string>& formats);
+// write_study_plots(): shipman/study/study_plots.hpp (the plots library).
 
 }  // namespace shipman
