@@ -117,6 +117,10 @@ add_executable(shipman_cli apps/shipman/main.cpp apps/shipman/study_command.cpp)
 set_target_properties(shipman_cli PROPERTIES OUTPUT_NAME shipman)
 target_link_libraries(shipman_cli PRIVATE shipman::plots CLI11::CLI11 fmt::fmt shipman_warnings)
 
+# Installation: libraries, headers, the CLI, the bundled ships, the CMake package and the
+# pkg-config files (cmake/install.cmake; docs/library.md).
+include(cmake/install.cmake)
+
 if(SHIPMAN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
