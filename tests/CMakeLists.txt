@@ -128,3 +128,17 @@ add_test(NAME cli.study.jobs_shards_merge
 
 # Plots and HTML report (issue 3)
 add_subdirectory(report)
+
+# The installed package (issue 10): cmake --install into a temporary prefix, then
+# examples/library built against it with find_package and with pkg-config (docs/library.md).
+set(SHIPMAN_CONSUMER_FLAGS "")
+if(SHIPMAN_SANITIZE)
+  string(APPEND SHIPMAN_CONSUMER_FLAGS " -fsanitize=address,undefined")
+endif()
+if(SHIPMAN_FUZZ)
+  string(APPEND SHIPMAN_CONSUMER_FLAGS " -fsanitize=fuzzer-no-link")
+endif()
+add_test(NAME package.installed_example
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/installed_example.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_INSTALL_LIBDIR} ${CMAKE_CXX_COMPILER} "${CMAKE_GENERATOR}" "${SHIPMAN_CONSUMER_FLAGS}")
+set_tests_properties(package.installed_example PROPERTIES TIMEOUT 300)
