@@ -4,7 +4,8 @@
 # temporary prefix; examples/library configured against it with find_package(shipman) in a
 # temporary build directory, built and run on the installed mariner.toml; its executable
 # must not link PLplot (readelf -d, ldd) while the installed CLI does; the same program
-# built with pkg-config gives the same output; find_package components behave.
+# built with pkg-config gives the same output; find_package components behave; the code
+# docs/library.md shows is the example's.
 # CXXFLAGS: what the consumer needs to link a sanitizer build (empty otherwise).
 set -u
 build=$1; src=$2; libdir=$3; cxx=$4; generator=$5; cxxflags=${6:-}
@@ -12,6 +13,13 @@ tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 prefix=$tmp/prefix
 fail() { printf 'FAIL: %s\n' "$1"; [ -n "${2:-}" ] && [ -f "$2" ] && tail -40 "$2"; exit 1; }
 unset DESTDIR
+
+# 0. docs/library.md shows the example's code as it is.
+code_block() { awk -v lang="$2" '$0 == "```" lang {on = 1; next} on && $0 == "```" {exit} on' "$1"; }
+code_block "$src/docs/library.md" cpp | cmp -s - "$src/examples/library/main.cpp" ||
+  fail "docs/library.md: the first cpp block is not examples/library/main.cpp"
+code_block "$src/docs/library.md" cmake | cmp -s - "$src/examples/library/CMakeLists.txt" ||
+  fail "docs/library.md: the first cmake block is not examples/library/CMakeLists.txt"
 
 # 1. Install into the temporary prefix.
 cmake --install "$build" --prefix "$prefix" >"$tmp/install.log" 2>&1 || fail "cmake --install" "$tmp/install.log"
