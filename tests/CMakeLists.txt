@@ -15,7 +15,8 @@ add_executable(shipman_tests
   property/test_properties.cpp
   property/test_modern_maneuvers.cpp
 )
-target_link_libraries(shipman_tests PRIVATE shipman::shipman GTest::gtest_main shipman_warnings)
+# The engine alone: these tests never plot, so they also prove it links without PLplot.
+target_link_libraries(shipman_tests PRIVATE shipman::engine Eigen3::Eigen GTest::gtest_main shipman_warnings)
 target_compile_definitions(shipman_tests PRIVATE
   SHIPMAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SHIPMAN_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden/data")
@@ -100,7 +101,7 @@ add_test(NAME cli.outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/outputs.sh ${S
 
 # Studies (issue 4)
 add_executable(shipman_study_tests study/test_study.cpp study/test_findings.cpp)
-target_link_libraries(shipman_study_tests PRIVATE shipman::shipman GTest::gtest_main shipman_warnings)
+target_link_libraries(shipman_study_tests PRIVATE shipman::engine GTest::gtest_main shipman_warnings)
 target_compile_definitions(shipman_study_tests PRIVATE
   SHIPMAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SHIPMAN_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden/data")
@@ -130,3 +131,17 @@ add_test(NAME cli.study.jobs_shards_merge
 add_subdirectory(report)
 add_test(NAME repo.self_contained COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/repo/self_contained.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(repo.self_contained PROPERTIES SKIP_RETURN_CODE 77)
+
+# The installed package (issue 10): cmake --install into a temporary prefix, then
+# examples/library built against it with find_package and with pkg-config (docs/library.md).
+set(SHIPMAN_CONSUMER_FLAGS "")
+if(SHIPMAN_SANITIZE)
+  string(APPEND SHIPMAN_CONSUMER_FLAGS " -fsanitize=address,undefined")
+endif()
+if(SHIPMAN_FUZZ)
+  string(APPEND SHIPMAN_CONSUMER_FLAGS " -fsanitize=fuzzer-no-link")
+endif()
+add_test(NAME package.installed_example
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/installed_example.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_INSTALL_LIBDIR} ${CMAKE_CXX_COMPILER} "${CMAKE_GENERATOR}" "${SHIPMAN_CONSUMER_FLAGS}")
+set_tests_properties(package.installed_example PROPERTIES TIMEOUT 300)
