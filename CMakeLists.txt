@@ -47,6 +47,7 @@ add_library(shipman
   src/core/large_blocks.cpp
   src/model/coefficients.cpp
   src/model/abkowitz.cpp
+  src/model/validate.cpp
   src/propulsion/open_water.cpp
   src/propulsion/xfit.cpp
   src/integrate/dopri5.cpp

@@ -6,6 +6,7 @@
 
 #include "shipman/core/errors.hpp"
 #include "shipman/core/units.hpp"
+#include "shipman/model/validate.hpp"
 
 namespace shipman {
 
@@ -43,6 +44,10 @@ AbkowitzModel prediction_model(const Prediction& p) {
 
 Prediction predict(const ShipData& ship, const PredictionSpec& spec,
                    const PredictionOptions& options, const std::string& source_file) {
+  std::vector<InputProblem> problems = validate(ship);
+  for (auto&& list : {validate(spec, ship), validate(options)}) problems.insert(problems.end(), list.begin(), list.end());
+  for (auto& q : problems) q.file = source_file;
+  if (!problems.empty()) throw InputError(problems);
   Prediction p;
   p.ship = ship;
   p.spec = spec;

@@ -8,6 +8,7 @@ add_executable(shipman_tests
   unit/test_analysis.cpp
   unit/test_imo.cpp
   unit/test_output_files.cpp
+  unit/test_validate.cpp
   golden/test_xfit.cpp
   golden/test_stability.cpp
   golden/test_turning.cpp
@@ -47,7 +48,7 @@ shipman_cli_test(imo_json 0 "\"verdict\": \"not assessed\"" ${SHIPMAN_EXE} imo $
 shipman_cli_test(imo_hy5 0 "L/V = 20.9 SEC" ${SHIPMAN_EXE} imo ${PROJECT_SOURCE_DIR}/data/ships/mariner-hy5.toml)
 shipman_cli_test(predict_report_imo_page 0 "IMO MANOEUVRABILITY CRITERIA .* PAGE" ${SHIPMAN_EXE} predict ${MARINER})
 shipman_cli_test(predict_pull_out_verdict 0 "DIRECTIONALLY STABLE" ${SHIPMAN_EXE} predict ${MARINER} --no-imo --no-spiral)
-shipman_cli_test(bad_pull_out_option 1 "--pull-out: rudder angle 0 deg must be non-zero" ${SHIPMAN_EXE} predict ${MARINER} --pull-out 0)
+shipman_cli_test(bad_pull_out_option 1 "--pull-out: a pull-out needs a non-zero rudder angle" ${SHIPMAN_EXE} predict ${MARINER} --pull-out 0)
 shipman_cli_test(bad_reverse_spiral_option 1 "--reverse-spiral: expected FROM,TO,STEP" ${SHIPMAN_EXE} predict ${MARINER} --reverse-spiral -0.5,0.5,0)
 # Plausible-but-suspicious data: a warning naming file, line and key; the run goes on.
 shipman_cli_test(warn_coefficient_sign 0 "warn_sign.toml:70: coefficients.YV: YV > 0 is unusual" ${SHIPMAN_EXE} check ${BAD}/warn_sign.toml)
@@ -57,7 +58,7 @@ shipman_cli_test(warn_unstable 0 "stability criterion C = .* is not positive" ${
 shipman_cli_test(bad_rtol_option 2 "--rtol: expected a tolerance from 1e-14 to 1e-2, found 0" ${SHIPMAN_EXE} predict ${MARINER} --rtol 0)
 shipman_cli_test(bad_zigzag_side 1 "--zigzag: expected RUDDER/HEADING" ${SHIPMAN_EXE} predict ${MARINER} --zigzag 20/20/sideways)
 shipman_cli_test(bad_spiral_dsm_count 1 "--spiral-dsm: expected 4 angles DSM1..DSM4, found 3" ${SHIPMAN_EXE} predict ${MARINER} --spiral-dsm 25,0,-25)
-shipman_cli_test(bad_turning_rudder 1 "--turning-rudders: rudder angle 50 deg must be non-zero and at most" ${SHIPMAN_EXE} predict ${MARINER} --turning-rudders 50)
+shipman_cli_test(bad_turning_rudder 1 "--turning-rudders: rudder angle 50 deg exceeds steering.max_angle \\(40 deg\\)" ${SHIPMAN_EXE} predict ${MARINER} --turning-rudders 50)
 shipman_cli_test(bad_unknown_option 2 "The following argument was not expected: --frobnicate" ${SHIPMAN_EXE} predict ${MARINER} --frobnicate)
 shipman_cli_test(bad_zigzag_option 1 "--zigzag: expected RUDDER/HEADING" ${SHIPMAN_EXE} predict ${MARINER} --zigzag 20x20)
 

@@ -16,8 +16,10 @@
 #include "shipman/core/large_blocks.hpp"
 #include "shipman/core/units.hpp"
 #include "shipman/io/history_csv.hpp"
+#include "shipman/io/names.hpp"
 #include "shipman/io/results_json.hpp"
 #include "shipman/io/ship_file.hpp"
+#include "shipman/model/validate.hpp"
 #include "shipman/prediction.hpp"
 #include "shipman/report/html_report.hpp"
 #include "shipman/report/text_report.hpp"
@@ -57,7 +59,8 @@ struct PredictArgs {
 };
 
 /// "20/20", "20/20/port", "10/10/starboard/600": rudder/heading[/first side[/duration s]].
-ZigzagSpec parse_zigzag(const std::string& text, double max_angle) {
+/// The form only: the values are checked by validate() with the other maneuvers.
+ZigzagSpec parse_zigzag(const std::string& text) {
   std::vector<std::string> parts;
   std::stringstream in(text);
   for (std::string part; std::getline(in, part, '/');) parts.push_back(part);
@@ -74,8 +77,6 @@ ZigzagSpec parse_zigzag(const std::string& text, double max_angle) {
     if (used != parts[0].size()) throw bad("rudder is not a number");
     const double heading = std::stod(parts[1], &used);
     if (used != parts[1].size()) throw bad("heading is not a number");
-    if (!(rudder > 0) || !(heading > 0)) throw bad("angles must be positive");
-    if (units::rad(rudder) > max_angle + 1e-12) throw bad("rudder exceeds the steering gear's maximum angle");
     z.rudder = units::rad(rudder);
     z.heading = units::rad(heading);
     z.duration = 550;
@@ -86,7 +87,7 @@ ZigzagSpec parse_zigzag(const std::string& text, double max_angle) {
     }
     if (parts.size() == 4) {
       z.duration = std::stod(parts[3], &used);
-      if (used != parts[3].size() || !(z.duration > 0)) throw bad("duration must be a positive number of seconds");
+      if (used != parts[3].size()) throw bad("duration is not a number");
     }
   } catch (const std::invalid_argument&) {
     throw bad("not a number");
@@ -96,11 +97,25 @@ ZigzagSpec parse_zigzag(const std::string& text, double max_angle) {
   return z;
 }
 
-Interpolation interpolation_from(const std::string& name) {
-  for (auto m : {Interpolation::QuarticInJ2, Interpolation::Linear, Interpolation::Lagrange3,
-                 Interpolation::Lagrange4, Interpolation::NaturalSpline})
-    if (interpolation_name(m) == name) return m;
-  throw InputError({{"", 0, "--interpolation", fmt::format("unknown method \"{}\"", name)}});
+/// The option of `predict` that sets the value of a validate() key ("maneuvers.zigzag[1]
+/// .rudder_deg" -> "--zigzag"); the key itself when no option does.
+std::string cli_option(const std::string& key) {
+  static constexpr std::pair<std::string_view, std::string_view> kOptions[] = {
+      {"maneuvers.turning_parameter_rudder_deg", "--turning-rudders"},
+      {"maneuvers.turning_circle_rudder_deg", "--turning-circle"},
+      {"maneuvers.pull_out_rudder_deg", "--pull-out"},
+      {"maneuvers.zigzag", "--zigzag"},
+      {"maneuvers.spiral.dsmd_deg", "--spiral-dsmd"},
+      {"maneuvers.spiral.dsm_deg", "--spiral-dsm"},
+      {"maneuvers.spiral.max_step_time_s", "--spiral-max-step-time"},
+      {"maneuvers.reverse_spiral", "--reverse-spiral"},
+      {"options.step_s", "--step"},
+      {"options.rtol", "--rtol"},
+      {"options.max_step_s", "--max-step"},
+  };
+  for (const auto& [k, option] : kOptions)
+    if (key.compare(0, k.size(), k) == 0) return std::string(option);
+  return key;
 }
 
 std::string angle_tag(double radians) { return fmt::format("{:+.1f}", units::deg(radians)); }
@@ -110,8 +125,7 @@ int run_predict(const PredictArgs& a) {
   for (const auto& w : file.warnings) std::cerr << "shipman: warning: " << w << "\n";
 
   PredictionOptions options = a.classic ? classic_1965_options() : PredictionOptions{};
-  if (!a.integrator.empty())
-    options.integrator.kind = a.integrator == "classic" ? IntegratorKind::Classic : IntegratorKind::Adaptive;
+  if (!a.integrator.empty()) options.integrator.kind = *parse_name<IntegratorKind>(a.integrator);
   options.integrator.classic_step = a.step;
   if (!a.classic || !a.integrator.empty()) {
     options.integrator.rel_tol = a.rel_tol;
@@ -119,34 +133,21 @@ int run_predict(const PredictArgs& a) {
   }
   options.integrator.max_step = a.max_step;
   if (file.interpolation) options.interpolation = *file.interpolation;
-  if (!a.interpolation.empty()) options.interpolation = interpolation_from(a.interpolation);
-  if (a.initial_rudder == "exact") options.initial_rudder = InitialRudder::Neutral;
-  if (a.initial_rudder == "rounded") options.initial_rudder = InitialRudder::NeutralRounded;
+  if (!a.interpolation.empty()) options.interpolation = *parse_name<Interpolation>(a.interpolation);
+  if (!a.initial_rudder.empty()) options.initial_rudder = *parse_name<InitialRudder>(a.initial_rudder);
 
   PredictionSpec spec = file.maneuvers;
-  const double max_angle = file.ship.steering.max_angle;
-  auto check_angle = [&](const char* option, double d) {
-    if (std::abs(units::rad(d)) > max_angle + 1e-12 || d == 0)
-      throw InputError({{"", 0, option, fmt::format("rudder angle {} deg must be non-zero and at most the steering "
-                                                    "gear's maximum {} deg", d, units::deg(max_angle))}});
-  };
   if (!a.turning_rudders.empty()) {
     spec.turning_parameter_rudders.clear();
-    for (double d : a.turning_rudders) {
-      check_angle("--turning-rudders", d);
-      spec.turning_parameter_rudders.push_back(units::rad(std::abs(d)));
-    }
+    for (double d : a.turning_rudders) spec.turning_parameter_rudders.push_back(units::rad(std::abs(d)));
   }
   if (!a.turning_circles.empty()) {
     spec.turning_circle_rudders.clear();
-    for (double d : a.turning_circles) {
-      check_angle("--turning-circle", d);
-      spec.turning_circle_rudders.push_back(units::rad(d));
-    }
+    for (double d : a.turning_circles) spec.turning_circle_rudders.push_back(units::rad(d));
   }
   if (!a.zigzags.empty()) {
     spec.zigzags.clear();
-    for (const auto& z : a.zigzags) spec.zigzags.push_back(parse_zigzag(z, max_angle));
+    for (const auto& z : a.zigzags) spec.zigzags.push_back(parse_zigzag(z));
   }
   if (!a.no_spiral && (!a.spiral_dsm.empty() || !a.spiral_dsmd.empty() || a.spiral_max_step_time > 0)) {
     SpiralSpec s = spec.spiral.value_or(standard_1965_spec().spiral.value());
@@ -165,26 +166,17 @@ int run_predict(const PredictArgs& a) {
       }
     }
     if (a.spiral_max_step_time > 0) s.max_step_time = a.spiral_max_step_time;
-    if (const std::string why = spiral_spec_problem(s); !why.empty())
-      throw InputError({{"", 0, "--spiral-dsm/--spiral-dsmd", why}});
-    for (double angle : s.dsm)
-      if (std::abs(angle) > max_angle + 1e-12)
-        throw InputError({{"", 0, "--spiral-dsm", fmt::format("the spiral's {:g} deg exceeds the steering gear's maximum {:g} deg; give --spiral-dsm",
-                                                             std::round(units::deg(angle) * 1e9) / 1e9, std::round(units::deg(max_angle) * 1e9) / 1e9)}});
     spec.spiral = s;
   }
   if (a.no_spiral) spec.spiral.reset();
   if (a.no_imo) spec.imo = false;
   if (!a.pull_outs.empty()) {
     spec.pull_out_rudders.clear();
-    for (double d : a.pull_outs) {
-      check_angle("--pull-out", d);
-      spec.pull_out_rudders.push_back(units::rad(d));
-    }
+    for (double d : a.pull_outs) spec.pull_out_rudders.push_back(units::rad(d));
   }
   if (!a.reverse_spiral.empty()) {
     const auto& r = a.reverse_spiral;
-    if (r.size() != 3 || !(r[2] > 0) || yaw_rate_sweep_size(r[0], r[1], r[2]) > kMaxSweepRates)
+    if (r.size() != 3 || !yaw_rate_sweep_problem(r[0], r[1], r[2]).empty())
       throw InputError({{"", 0, "--reverse-spiral",
                          fmt::format("expected FROM,TO,STEP in deg/s with STEP > 0 and at most 1000 steps, e.g. "
                                      "-0.6,0.6,0.05; found {}", fmt::join(r, ","))}});
@@ -198,6 +190,20 @@ int run_predict(const PredictArgs& a) {
     spec = PredictionSpec{};
     spec.imo = true;
   }
+  // The maneuvers as the options left them, checked by the library, named by option.
+  std::vector<InputProblem> problems = validate(spec, file.ship);
+  for (InputProblem& q : problems) {
+    const std::string option = cli_option(q.key);
+    if (option == "--zigzag" && !a.zigzags.empty()) {  // "maneuvers.zigzag[I].FIELD"
+      const std::size_t i = std::stoul(q.key.substr(q.key.find('[') + 1));
+      const std::string field = q.key.substr(q.key.rfind('.') + 1);
+      const std::string name = field == "rudder_deg" ? "RUDDER" : field == "heading_deg" ? "HEADING"
+                             : field == "duration_s" ? "DURATION" : field;
+      q.message = fmt::format("{}: {} (in \"{}\")", name, q.message, a.zigzags.at(i));
+    }
+    q.key = option;
+  }
+  if (!problems.empty()) throw InputError(problems);
 
   Prediction p = [&] {
     try {
@@ -305,21 +311,28 @@ int run_check(const std::string& path) {
 
 }  // namespace
 
-/// CLI11's Range prints its bounds with %f (1e-14 as 0.000000): say it plainly.
-static const CLI::Validator kToleranceRange(
-    [](std::string& text) -> std::string {
-      double v = 0;
-      try {
-        std::size_t used = 0;
-        v = std::stod(text, &used);
-        if (used != text.size()) throw std::invalid_argument(text);
-      } catch (const std::exception&) {
-        return "expected a number, found \"" + text + "\"";
-      }
-      if (!(v >= 1e-14 && v <= 1e-2)) return "expected a tolerance from 1e-14 to 1e-2, found " + text;
-      return {};
-    },
-    "1e-14..1e-2");
+/// A CLI11 validator from one of the library's option bounds (shipman/model/validate.hpp),
+/// so that `--step` and a study's `options.step_s` are held to the same bounds. (CLI11's
+/// Range would print its bounds with %f, 1e-14 as 0.000000.)
+static CLI::Validator bounds_validator(std::string (*problem)(double), std::string description) {
+  return CLI::Validator(
+      [problem](std::string& text) -> std::string {
+        double v = 0;
+        try {
+          std::size_t used = 0;
+          v = std::stod(text, &used);
+          if (used != text.size()) throw std::invalid_argument(text);
+        } catch (const std::exception&) {
+          return "expected a number, found \"" + text + "\"";
+        }
+        if (const std::string why = problem(v); !why.empty()) return why.substr(0, why.rfind(", found ")) + ", found " + text;
+        return {};
+      },
+      std::move(description));
+}
+static const CLI::Validator kToleranceRange = bounds_validator(shipman::tolerance_problem, "1e-14..1e-2");
+static const CLI::Validator kStepRange = bounds_validator(shipman::classic_step_problem, "1e-6..100");
+static const CLI::Validator kMaxStepRange = bounds_validator(shipman::max_step_problem, "1e-6..1e4");
 
 int main(int argc, char** argv) {
   shipman::back_heap_with_huge_pages();  // a short run spends less in page faults (bench/README.md)
@@ -344,17 +357,17 @@ int main(int argc, char** argv) {
                         "Reproduce the 1965 program: semi-implicit Euler with dt = 1 s, events at the step "
                         "reached, rudder starting at the neutral angle rounded to 0.1 deg");
   predict_cmd->add_option("--integrator", a.integrator, "adaptive (default) or classic")
-      ->check(CLI::IsMember({"adaptive", "classic"}));
-  predict_cmd->add_option("--step", a.step, "Classic integrator step [s]")->check(CLI::PositiveNumber)->default_val(1.0);
+      ->check(CLI::IsMember(shipman::names_of<shipman::IntegratorKind>()));
+  predict_cmd->add_option("--step", a.step, "Classic integrator step [s]")->check(kStepRange)->default_val(1.0);
   predict_cmd->add_option("--rtol", a.rel_tol, "Adaptive integrator error tolerance (relative and absolute)")
       ->check(kToleranceRange)->default_val(1e-9);
   predict_cmd->add_option("--max-step", a.max_step, "Adaptive integrator largest step [s]")
-      ->check(CLI::PositiveNumber)->default_val(5.0);
+      ->check(kMaxStepRange)->default_val(5.0);
   predict_cmd->add_option("--interpolation", a.interpolation, "Open-water curve reading for the X fit")
-      ->check(CLI::IsMember({"quartic-in-J2", "linear", "lagrange3", "lagrange4", "natural-spline"}));
+      ->check(CLI::IsMember(shipman::names_of<shipman::Interpolation>()));
   predict_cmd->add_option("--initial-rudder", a.initial_rudder,
                           "exact: the neutral angle; rounded: rounded to 0.1 deg as in 1965 (default with --classic)")
-      ->check(CLI::IsMember({"exact", "rounded"}));
+      ->check(CLI::IsMember(shipman::names_of<shipman::InitialRudder>()));
   predict_cmd->add_option("--turning-rudders", a.turning_rudders,
                           "Rudder angles [deg] of the turning-parameter table, each run to port and starboard")
       ->delimiter(',');
@@ -394,7 +407,7 @@ int main(int argc, char** argv) {
   imo_cmd->add_option("--rtol", imo_args.rel_tol, "Adaptive integrator error tolerance")
       ->check(kToleranceRange)->default_val(1e-9);
   imo_cmd->add_option("--max-step", imo_args.max_step, "Adaptive integrator largest step [s]")
-      ->check(CLI::PositiveNumber)->default_val(5.0);
+      ->check(kMaxStepRange)->default_val(5.0);
   imo_cmd->add_flag("--json", imo_args.json, "Print the results.json \"imo\" section instead of the table");
 
   std::string check_file;

@@ -119,8 +119,9 @@ std::vector<std::pair<std::size_t, std::size_t>> opposite_pull_outs(const std::v
 
 /// Fits X coefficients (when the ship has propulsion data), computes the stability, and
 /// runs every maneuver of `spec`. A maneuver whose simulation diverges is kept with its
-/// failed RunResult and a warning; the others still complete. Throws InputError when the
-/// propulsion data cannot give the fit.
+/// failed RunResult and a warning; the others still complete. Throws InputError with every
+/// problem validate() finds in `ship`, `spec` and `options` (shipman/model/validate.hpp),
+/// and when the propulsion data cannot give the fit.
 Prediction predict(const ShipData& ship, const PredictionSpec& spec,
                    const PredictionOptions& options, const std::string& source_file = "");
 

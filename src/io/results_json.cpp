@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "shipman/core/units.hpp"
+#include "shipman/io/names.hpp"
 
 namespace shipman {
 namespace {
@@ -130,7 +131,7 @@ ordered_json results_json(const Prediction& p) {
   j["identification"] = p.ship.identification;
   {
     ordered_json o;
-    o["integrator"] = p.options.integrator.kind == IntegratorKind::Classic ? "classic" : "adaptive";
+    o["integrator"] = name_of(p.options.integrator.kind);
     if (p.options.integrator.kind == IntegratorKind::Classic) {
       o["step_s"] = p.options.integrator.classic_step;
     } else {
@@ -138,14 +139,13 @@ ordered_json results_json(const Prediction& p) {
       o["abs_tol"] = p.options.integrator.abs_tol;
       o["max_step_s"] = p.options.integrator.max_step;
     }
-    o["speed_scaling"] = p.ship.scaling == SpeedScaling::ForwardSpeed ? "forward_speed" : "total_speed";
-    o["open_water_interpolation"] = std::string(interpolation_name(p.options.interpolation));
-    o["events"] = p.options.events == EventLocation::FirstSample ? "first_step_reached" : "interpolated";
-    o["initial_condition"] = p.ship.initial_condition == InitialCondition::NeutralRudder ? "neutral_rudder"
-                                                                                      : "straight_equilibrium";
+    o["speed_scaling"] = name_of(p.ship.scaling);
+    o["open_water_interpolation"] = name_of(p.options.interpolation);
+    o["events"] = name_of(p.options.events);
+    o["initial_condition"] = name_of(p.ship.initial_condition);
     o["initial_rudder_deg"] = number(deg(p.initial_rudder));
     o["initial_drift_deg"] = number(deg(p.initial_state.drift()));
-    o["steering_model"] = p.ship.steering.model == SteeringModel::Servo ? "servo" : "constant_rate";
+    o["steering_model"] = name_of(p.ship.steering.model);
     j["options"] = o;
   }
   {
@@ -167,7 +167,7 @@ ordered_json results_json(const Prediction& p) {
     f["X0"] = number(x.X0);
     f["n0_rpm"] = x.n0 * 60;
     f["J0"] = x.J0;
-    f["interpolation"] = std::string(interpolation_name(x.interpolation));
+    f["interpolation"] = name_of(x.interpolation);
     ordered_json rows = ordered_json::array();
     for (const XFitRow& r : x.rows) {
       ordered_json row;

@@ -12,6 +12,8 @@
 #include "io/toml_text.hpp"
 #include "shipman/core/errors.hpp"
 #include "shipman/core/units.hpp"
+#include "shipman/io/names.hpp"
+#include "shipman/model/validate.hpp"
 
 namespace shipman {
 namespace {
@@ -37,8 +39,10 @@ class Diagnostics {
     if (!problems_.empty()) throw InputError(problems_);
   }
   const std::string& file() const { return file_; }
+  const std::vector<InputProblem>& problems() const { return problems_; }
   std::vector<std::string> warnings_;
   std::map<std::string, int> key_lines_;
+  WrittenAs written_;  ///< quantities as typed, for the library's messages
 
  private:
   std::string file_;
@@ -67,7 +71,9 @@ constexpr double kPlausibleFactor = 10;
 class Section {
  public:
   Section(Diagnostics& d, const toml::table* table, std::string name, int line)
-      : d_(d), table_(table), name_(std::move(name)), line_(line) {}
+      : d_(d), table_(table), name_(std::move(name)), line_(line) {
+    if (table_ && !name_.empty()) d_.key_lines_[name_] = line_;
+  }
 
   bool present() const { return table_ != nullptr; }
   int line() const { return line_; }
@@ -152,6 +158,7 @@ class Section {
     }
     const std::string text = *n->value<std::string>();
     raw_[std::string(k)] = text;
+    d_.written_.text[key(k)] = text;
     std::istringstream in(text);
     double value = 0;
     std::string unit, rest;
@@ -247,20 +254,27 @@ Section section(Diagnostics& d, Section& parent, const toml::table& root, std::s
   return Section(d, n->as_table(), std::string(name), line_of(*n));
 }
 
-void require_positive(Diagnostics& d, const Section& s, std::string_view k, const std::optional<double>& v) {
-  if (!v || *v > 0) return;
-  const std::string raw = s.raw(k);
-  d.error(s.key_line(k), s.key(k),
-          fmt::format("must be positive, found {}", raw.empty() ? fmt::format("{}", *v) : "\"" + raw + "\""));
+/// "a.b[2].c" -> "a.b[2]" -> "a.b" -> "a"; "" after the last part.
+std::string parent_key(const std::string& key) {
+  const std::size_t cut = key.find_last_of(".[");
+  return cut == std::string::npos ? "" : key.substr(0, cut);
 }
 
-void check_increasing(Diagnostics& d, const Section& s, std::string_view k, const std::vector<double>& v) {
-  for (std::size_t i = 1; i < v.size(); ++i)
-    if (!(v[i] > v[i - 1])) {
-      d.error(s.key_line(k), fmt::format("{}[{}]", s.key(k), i),
-              fmt::format("values must be strictly increasing, found {} after {}", v[i], v[i - 1]));
-      return;
-    }
+/// The line of `key`, or of the nearest enclosing key read from the file; 0 when none.
+int line_for(const std::map<std::string, int>& key_lines, std::string key) {
+  for (; !key.empty(); key = parent_key(key))
+    if (auto it = key_lines.find(key); it != key_lines.end()) return it->second;
+  return 0;
+}
+
+/// Whether `problems` already has one about `key`, an element of it or a table holding it.
+bool reported(const std::vector<InputProblem>& problems, const std::string& key) {
+  return std::any_of(problems.begin(), problems.end(), [&](const InputProblem& p) {
+    if (p.key.empty()) return false;
+    for (std::string k = key; !k.empty(); k = parent_key(k))
+      if (p.key == k) return true;
+    return p.key.compare(0, key.size(), key) == 0 && (p.key.size() == key.size() || p.key[key.size()] == '[');
+  });
 }
 
 std::vector<std::string> coefficient_names() {
@@ -290,7 +304,6 @@ ShipFile parse(const toml::table& root, Diagnostics& d) {
   {
     Section s = section(d, top, root, "particulars", true);
     const auto lbp = s.quantity("length_between_perpendiculars", Dimension::Length, true);
-    require_positive(d, s, "length_between_perpendiculars", lbp);
     pp.length_between_perpendiculars = lbp.value_or(0);
     pp.length_waterline = s.quantity("length_waterline", Dimension::Length, false);
     pp.beam = s.quantity("beam", Dimension::Length, false);
@@ -299,12 +312,7 @@ ShipFile parse(const toml::table& root, Diagnostics& d) {
     pp.lcg = s.quantity("lcg", Dimension::Length, false);
     pp.radius_of_gyration = s.quantity("radius_of_gyration", Dimension::Length, false);
     pp.displacement = s.quantity("displacement", Dimension::Mass, false);
-    for (auto [k, v] : {std::pair{"length_waterline", pp.length_waterline}, {"beam", pp.beam},
-                        {"draft_forward", pp.draft_forward}, {"draft_aft", pp.draft_aft},
-                        {"radius_of_gyration", pp.radius_of_gyration}, {"displacement", pp.displacement}})
-      require_positive(d, s, k, v);
     rho = s.quantity("water_density", Dimension::Density, false);
-    require_positive(d, s, "water_density", rho);
     s.finish();
   }
   // [propeller]
@@ -316,22 +324,16 @@ ShipFile parse(const toml::table& root, Diagnostics& d) {
       pp.propeller_count = static_cast<int>(*c);
     }
     pp.propeller_diameter = s.quantity("diameter", Dimension::Length, false);
-    require_positive(d, s, "diameter", pp.propeller_diameter);
     pp.pitch_ratio = s.number("pitch_ratio", false);
     pp.area_ratio = s.number("area_ratio", false);
     wake = s.number("wake_fraction", false);
     thrust_deduction = s.number("thrust_deduction", false);
-    if (wake && !(*wake >= 0 && *wake < 1))
-      d.error(s.key_line("wake_fraction"), s.key("wake_fraction"), fmt::format("must be in [0, 1), found {}", *wake));
-    if (thrust_deduction && !(*thrust_deduction >= 0 && *thrust_deduction < 1))
-      d.error(s.key_line("thrust_deduction"), s.key("thrust_deduction"), fmt::format("must be in [0, 1), found {}", *thrust_deduction));
     s.finish();
   }
   // [approach]
   {
     Section s = section(d, top, root, "approach", true);
     const auto u0 = s.quantity("speed", Dimension::Speed, true);
-    require_positive(d, s, "speed", u0);
     ship.approach_speed = u0.value_or(0);
     s.finish();
   }
@@ -341,17 +343,11 @@ ShipFile parse(const toml::table& root, Diagnostics& d) {
     const auto rate = s.quantity("rate", Dimension::AngularRate, true);
     const auto lag = s.quantity("time_lag", Dimension::Time, false);
     const auto max_angle = s.quantity("max_angle", Dimension::Angle, true);
-    require_positive(d, s, "rate", rate);
-    require_positive(d, s, "max_angle", max_angle);
-    if (lag && *lag < 0) d.error(s.key_line("time_lag"), s.key("time_lag"), fmt::format("must be >= 0 s, found {}", *lag));
-    if (max_angle && *max_angle > units::rad(90))
-      d.error(s.key_line("max_angle"), s.key("max_angle"), fmt::format("must be at most 90 deg, found {:.1f} deg", units::deg(*max_angle)));
     ship.steering = {rate.value_or(1), lag.value_or(0), max_angle.value_or(1)};
-    const auto model = s.choice("model", false, {"constant_rate", "servo"});
-    if (model == "servo") ship.steering.model = SteeringModel::Servo;
+    const auto model = s.choice("model", false, names_of<SteeringModel>());
+    if (model) ship.steering.model = *parse_name<SteeringModel>(*model);
     if (auto T = s.quantity("servo_time_constant", Dimension::Time, false)) {
-      require_positive(d, s, "servo_time_constant", T);
-      if (model != "servo")
+      if (ship.steering.model != SteeringModel::Servo)
         d.error(s.key_line("servo_time_constant"), s.key("servo_time_constant"), "only allowed with model = \"servo\"");
       ship.steering.servo_time_constant = *T;
     }
@@ -361,19 +357,19 @@ ShipFile parse(const toml::table& root, Diagnostics& d) {
   double scale = 1.0;
   {
     Section s = section(d, top, root, "model", false);
-    const auto scaling = s.choice("speed_scaling", false, {"forward_speed", "total_speed"});
-    ship.scaling = scaling.value_or("forward_speed") == "total_speed" ? SpeedScaling::TotalSpeed
-                                                                      : SpeedScaling::ForwardSpeed;
+    if (const auto scaling = s.choice("speed_scaling", false, names_of<SpeedScaling>()))
+      ship.scaling = *parse_name<SpeedScaling>(*scaling);
     if (auto sc = s.number("coefficient_scale", false)) {
       if (!(*sc > 0)) d.error(s.key_line("coefficient_scale"), s.key("coefficient_scale"), fmt::format("must be positive, found {}", *sc));
       else scale = *sc;
     }
     if (auto iz = s.number("iz_prime", false)) ship.iz_prime = *iz;
-    const auto initial = s.choice("initial_condition", false, {"neutral_rudder", "straight_equilibrium"});
-    if (initial == "straight_equilibrium") ship.initial_condition = InitialCondition::StraightEquilibrium;
+    if (const auto initial = s.choice("initial_condition", false, names_of<InitialCondition>()))
+      ship.initial_condition = *parse_name<InitialCondition>(*initial);
     s.finish();
   }
   if (ship.iz_prime) *ship.iz_prime *= scale;
+  d.written_.coefficient_scale = scale;
   // [coefficients]
   std::set<Coef> given;
   // Plausible-but-suspicious coefficients: warnings, not errors (docs/bad-input.md).
@@ -420,20 +416,7 @@ ShipFile parse(const toml::table& root, Diagnostics& d) {
       for (const Coef c : {Coef::XUDOT, Coef::YVDOT, Coef::NRDOT})
         if (!given.count(c))
           d.error(s.line(), s.key(coefficient_name(c)), "missing; the mass matrix needs it (a positive number)");
-      const auto& c = ship.coefficients;
-      if (given.count(Coef::XUDOT) && !(c[Coef::XUDOT] > 0))
-        d.error(s.key_line("XUDOT"), s.key("XUDOT"), fmt::format("XUDOT = m' - Xudot' must be positive, found {}", c[Coef::XUDOT] / scale));
-      if (given.count(Coef::YVDOT) && !(c[Coef::YVDOT] > 0))
-        d.error(s.key_line("YVDOT"), s.key("YVDOT"), fmt::format("YVDOT = m' - Yvdot' must be positive, found {}", c[Coef::YVDOT] / scale));
-      if (given.count(Coef::NRDOT) && !(c[Coef::NRDOT] > 0))
-        d.error(s.key_line("NRDOT"), s.key("NRDOT"), fmt::format("NRDOT = Iz' - Nrdot' must be positive, found {}", c[Coef::NRDOT] / scale));
-      const double det = c[Coef::YVDOT] * c[Coef::NRDOT] - c[Coef::YRDOT] * c[Coef::NVDOT];
-      if (c[Coef::YVDOT] > 0 && c[Coef::NRDOT] > 0 && !(det > 0))
-        d.error(s.key_line("YRDOT"), s.key("YRDOT"),
-                fmt::format("the sway-yaw mass matrix must be positive definite: YVDOT NRDOT - YRDOT NVDOT "
-                            "= {:.6g} (in the file's scale squared)",
-                            det / (scale * scale)));
-      plausibility_warnings(d, s, c, given);
+      plausibility_warnings(d, s, ship.coefficients, given);
     }
   }
   // [resistance], [open_water], [power_plant]: the X-coefficient fit.
@@ -445,61 +428,30 @@ ShipFile parse(const toml::table& root, Diagnostics& d) {
       PropulsionData prop;
       const auto su = res.choice("speed_unit", true, {"kn", "m/s", "ft/s"});
       const auto pu = res.choice("power_unit", true, {"hp", "kW", "W"});
+      d.written_.ehp_speed_unit = su.value_or("");
+      d.written_.ehp_power_unit = pu.value_or("");
       auto speeds = res.numbers("speed", true);
       auto power = res.numbers("effective_power", true);
       if (speeds && power) {
-        if (speeds->size() != power->size())
-          d.error(res.key_line("effective_power"), res.key("effective_power"),
-                  fmt::format("expected as many values as resistance.speed ({}), found {}", speeds->size(), power->size()));
-        if (speeds->size() < 4)
-          d.error(res.key_line("speed"), res.key("speed"),
-                  fmt::format("the cubic fit with a constant term needs at least 4 speeds, found {}", speeds->size()));
-        check_increasing(d, res, "speed", *speeds);
-        for (std::size_t i = 0; i < speeds->size(); ++i)
-          if (!((*speeds)[i] > 0)) {
-            d.error(res.key_line("speed"), fmt::format("{}[{}]", res.key("speed"), i), fmt::format("must be positive, found {}", (*speeds)[i]));
-            break;
-          }
-        for (std::size_t i = 0; i < power->size(); ++i)
-          if (!((*power)[i] > 0)) {
-            d.error(res.key_line("effective_power"), fmt::format("{}[{}]", res.key("effective_power"), i), fmt::format("must be positive, found {}", (*power)[i]));
-            break;
-          }
         const double sf = su ? *units::to_si(Dimension::Speed, *su) : 1.0;
         const double pf = pu ? *units::to_si(Dimension::Power, *pu) : 1.0;
         for (double& v : *speeds) v *= sf;
         for (double& v : *power) v *= pf;
         prop.speeds = *speeds;
         prop.effective_power = *power;
-        if (ship.approach_speed > 0 && !speeds->empty() &&
-            (ship.approach_speed < speeds->front() * (1 - 1e-9) || ship.approach_speed > speeds->back() * (1 + 1e-9)))
-          d.error(res.key_line("speed"), res.key("speed"),
-                  fmt::format("the EHP table ({:.4g} to {:.4g} {}) must include the approach speed {:.4g} {}",
-                              speeds->front() / sf, speeds->back() / sf, su.value_or(""), ship.approach_speed / sf, su.value_or("")));
       }
       res.finish();
       if (!ow.present()) d.error(0, "open_water", "missing section [open_water]; the X fit from [resistance] needs the propeller's KT and KQ");
       auto J = ow.numbers("J", true), KT = ow.numbers("KT", true), KQ = ow.numbers("KQ", true);
-      if (auto m = ow.number("max_extrapolation", false, "a distance in J (>= 0)")) {
-        if (*m < 0) d.error(ow.key_line("max_extrapolation"), ow.key("max_extrapolation"), fmt::format("must be >= 0, found {}", *m));
-        else prop.max_extrapolation = *m;
-      }
-      const auto method = ow.choice("interpolation", false, {"quartic-in-J2", "linear", "lagrange3", "lagrange4", "natural-spline"});
-      if (method) {
-        for (auto m : {Interpolation::QuarticInJ2, Interpolation::Linear, Interpolation::Lagrange3,
-                       Interpolation::Lagrange4, Interpolation::NaturalSpline})
-          if (interpolation_name(m) == *method) out.interpolation = m;
-      }
+      if (auto m = ow.number("max_extrapolation", false, "a distance in J (>= 0)")) prop.max_extrapolation = *m;
+      if (const auto method = ow.choice("interpolation", false, names_of<Interpolation>()))
+        out.interpolation = parse_name<Interpolation>(*method);
       if (J && KT && KQ) {
-        if (KT->size() != J->size() || KQ->size() != J->size())
-          d.error(ow.key_line("KT"), ow.key("KT"), fmt::format("J, KT and KQ must have the same length, found {}, {}, {}", J->size(), KT->size(), KQ->size()));
         const std::size_t need = out.interpolation.value_or(Interpolation::QuarticInJ2) == Interpolation::QuarticInJ2 ? 5
                                : out.interpolation == Interpolation::Lagrange4 ? 4 : out.interpolation == Interpolation::Lagrange3 ? 3 : 2;
         if (J->size() < need)
           d.error(ow.key_line("J"), ow.key("J"), fmt::format("the {} interpolation needs at least {} points, found {}",
-                                                      interpolation_name(out.interpolation.value_or(Interpolation::QuarticInJ2)), need, J->size()));
-        check_increasing(d, ow, "J", *J);
-        if (!J->empty() && !(J->front() > 0)) d.error(ow.key_line("J"), ow.key("J"), fmt::format("advance ratios must be positive, found {}", J->front()));
+                                                      name_of(out.interpolation.value_or(Interpolation::QuarticInJ2)), need, J->size()));
         prop.open_water = {*J, *KT, *KQ};
       }
       ow.finish();
@@ -520,7 +472,6 @@ ShipFile parse(const toml::table& root, Diagnostics& d) {
       auto needed = [&](bool have, const std::string& key, const char* what) {
         if (!have && !d.key_lines_.count(key)) d.error(0, key, std::string("missing; the X fit from [resistance] needs ") + what);
       };
-      needed(pp.propeller_diameter.has_value(), "propeller.diameter", "the propeller diameter");
       needed(wake.has_value(), "propeller.wake_fraction", "the wake fraction w");
       needed(thrust_deduction.has_value(), "propeller.thrust_deduction", "the thrust deduction t");
       needed(rho.has_value(), "particulars.water_density", "the water density");
@@ -533,6 +484,15 @@ ShipFile parse(const toml::table& root, Diagnostics& d) {
                   "given, but the X coefficients are fitted from [resistance] and [open_water]; remove one of the two");
       ship.propulsion = prop;
     } else {
+      // w, t and rho serve the X fit only; they are checked all the same.
+      ShipData probe;
+      probe.propulsion = PropulsionData{};
+      probe.propulsion->wake_fraction = wake.value_or(0);
+      probe.propulsion->thrust_deduction = thrust_deduction.value_or(0);
+      probe.propulsion->water_density = rho.value_or(1);
+      for (const InputProblem& p : validate(probe, d.written_))
+        if (p.key == "propeller.wake_fraction" || p.key == "propeller.thrust_deduction" || p.key == "particulars.water_density")
+          d.error(line_for(d.key_lines_, p.key), p.key, p.message);
       if (ow.present()) d.error(ow.line(), "open_water", "given without [resistance]; the X fit needs both");
       if (plant.present()) d.error(plant.line(), "power_plant", "given without [resistance]; the X fit needs it");
       if (!given.count(Coef::XU))
@@ -545,40 +505,16 @@ ShipFile parse(const toml::table& root, Diagnostics& d) {
     out.maneuvers_given = s.present();
     PredictionSpec spec = out.maneuvers_given ? PredictionSpec{} : standard_1965_spec();
     const double max_deg = std::round(units::deg(ship.steering.max_angle) * 1e9) / 1e9;
-    auto check_angle = [&](const Section& in, std::string_view k, double deg) {
-      if (std::abs(deg) > max_deg + 1e-9)
-        d.error(in.key_line(k), in.key(k), fmt::format("rudder angle {} deg exceeds steering.max_angle ({} deg)", deg, max_deg));
-    };
-    if (auto v = s.numbers("turning_parameter_rudder_deg", false)) {
-      for (std::size_t i = 0; i < v->size(); ++i) {
-        if (!((*v)[i] > 0)) d.error(s.key_line("turning_parameter_rudder_deg"), fmt::format("{}[{}]", s.key("turning_parameter_rudder_deg"), i),
-                                    fmt::format("expected a positive magnitude (each is run to port and starboard), found {}", (*v)[i]));
-        check_angle(s, "turning_parameter_rudder_deg", (*v)[i]);
-        spec.turning_parameter_rudders.push_back(units::rad((*v)[i]));
-      }
-    }
-    if (auto v = s.numbers("turning_circle_rudder_deg", false)) {
-      for (double a : *v) {
-        if (a == 0) d.error(s.key_line("turning_circle_rudder_deg"), s.key("turning_circle_rudder_deg"), "a turning circle needs a non-zero rudder angle");
-        check_angle(s, "turning_circle_rudder_deg", a);
-        spec.turning_circle_rudders.push_back(units::rad(a));
-      }
-    }
-    if (auto h = s.number("turning_heading_change_deg", false)) {
-      if (!(*h >= 180)) d.error(s.key_line("turning_heading_change_deg"), s.key("turning_heading_change_deg"), fmt::format("must be at least 180 deg (the tactical diameter), found {}", *h));
-      else spec.turning_heading_change = units::rad(*h);
-    }
+    if (auto v = s.numbers("turning_parameter_rudder_deg", false))
+      for (double a : *v) spec.turning_parameter_rudders.push_back(units::rad(a));
+    if (auto v = s.numbers("turning_circle_rudder_deg", false))
+      for (double a : *v) spec.turning_circle_rudders.push_back(units::rad(a));
+    if (auto h = s.number("turning_heading_change_deg", false)) spec.turning_heading_change = units::rad(*h);
     if (auto imo = s.boolean("imo", false)) spec.imo = *imo;
     else if (out.maneuvers_given) spec.imo = true;
     if (auto v = s.numbers("pull_out_rudder_deg", false)) {
       spec.pull_out_rudders.clear();
-      for (std::size_t i = 0; i < v->size(); ++i) {
-        if ((*v)[i] == 0)
-          d.error(s.key_line("pull_out_rudder_deg"), fmt::format("{}[{}]", s.key("pull_out_rudder_deg"), i),
-                  "a pull-out needs a non-zero rudder angle (port +, starboard -)");
-        check_angle(s, "pull_out_rudder_deg", (*v)[i]);
-        spec.pull_out_rudders.push_back(units::rad((*v)[i]));
-      }
+      for (double a : *v) spec.pull_out_rudders.push_back(units::rad(a));
     }
     s.allow("zigzag");
     s.allow("spiral");
@@ -588,24 +524,14 @@ ShipFile parse(const toml::table& root, Diagnostics& d) {
       if (!rn->is_table()) d.error(line_of(*rn), "maneuvers.reverse_spiral", "expected a table [maneuvers.reverse_spiral]");
       ReverseSpiralSpec reverse;
       const auto from = rs.number("from_deg_s", true), to = rs.number("to_deg_s", true), step = rs.number("step_deg_s", true);
-      if (step && !(*step > 0))
-        d.error(rs.key_line("step_deg_s"), rs.key("step_deg_s"), fmt::format("must be positive, found {}", *step));
-      else if (from && to && step) {
-        const std::size_t n = yaw_rate_sweep_size(*from, *to, *step);
-        if (n > kMaxSweepRates)
-          d.error(rs.key_line("step_deg_s"), rs.key("step_deg_s"),
-                  fmt::format("{} yaw rates from {} to {} deg/s; at most {} are run", n, *from, *to, kMaxSweepRates));
+      if (from && to && step) {
+        if (const std::string why = yaw_rate_sweep_problem(*from, *to, *step); !why.empty())
+          d.error(rs.key_line("step_deg_s"), rs.key("step_deg_s"), why);
         else
           reverse.yaw_rates = yaw_rate_sweep(*from, *to, *step);
       }
-      if (auto m = rs.number("max_time_s", false)) {
-        if (!(*m > 0)) d.error(rs.key_line("max_time_s"), rs.key("max_time_s"), fmt::format("must be positive, found {}", *m));
-        else reverse.max_time = *m;
-      }
-      if (auto kp = rs.number("gain_s", false)) {
-        if (!(*kp > 0)) d.error(rs.key_line("gain_s"), rs.key("gain_s"), fmt::format("must be positive, found {}", *kp));
-        else reverse.kp = *kp;
-      }
+      if (auto m = rs.number("max_time_s", false)) reverse.max_time = *m;
+      if (auto kp = rs.number("gain_s", false)) reverse.kp = *kp;
       rs.finish();
       spec.reverse_spiral = reverse;
     }
@@ -620,10 +546,6 @@ ShipFile parse(const toml::table& root, Diagnostics& d) {
           const auto rud = z.number("rudder_deg", true), hdg = z.number("heading_deg", true);
           const auto first = z.choice("first", false, {"starboard", "port"});
           const auto dur = z.number("duration_s", false);
-          if (rud && !(*rud > 0)) d.error(z.key_line("rudder_deg"), z.key("rudder_deg"), fmt::format("must be positive, found {}", *rud));
-          if (rud) check_angle(z, "rudder_deg", *rud);
-          if (hdg && !(*hdg > 0)) d.error(z.key_line("heading_deg"), z.key("heading_deg"), fmt::format("must be positive, found {}", *hdg));
-          if (dur && !(*dur > 0)) d.error(z.key_line("duration_s"), z.key("duration_s"), fmt::format("must be positive, found {}", *dur));
           spec_z.rudder = units::rad(rud.value_or(0));
           spec_z.heading = units::rad(hdg.value_or(0));
           spec_z.first_side = first.value_or("starboard") == "port" ? 1 : -1;
@@ -640,28 +562,11 @@ ShipFile parse(const toml::table& root, Diagnostics& d) {
       const auto dsm = sp.numbers("dsm_deg", true), dsmd = sp.numbers("dsmd_deg", true);
       if (dsm && dsm->size() != 4) d.error(sp.key_line("dsm_deg"), sp.key("dsm_deg"), fmt::format("expected 4 angles DSM1..DSM4, found {}", dsm->size()));
       if (dsmd && dsmd->size() != 3) d.error(sp.key_line("dsmd_deg"), sp.key("dsmd_deg"), fmt::format("expected 3 steps DSMD1..DSMD3, found {}", dsmd->size()));
-      if (dsm && dsm->size() == 4) {
-        for (std::size_t i = 0; i < 4; ++i) {
-          check_angle(sp, "dsm_deg", (*dsm)[i]);
-          spiral.dsm[i] = units::rad((*dsm)[i]);
-        }
-      }
+      if (dsm && dsm->size() == 4)
+        for (std::size_t i = 0; i < 4; ++i) spiral.dsm[i] = units::rad((*dsm)[i]);
       if (dsmd && dsmd->size() == 3)
-        for (std::size_t i = 0; i < 3; ++i) {
-          if (!((*dsmd)[i] > 0)) d.error(sp.key_line("dsmd_deg"), sp.key("dsmd_deg"), fmt::format("steps must be positive, found {}", (*dsmd)[i]));
-          spiral.dsmd[i] = units::rad((*dsmd)[i]);
-        }
-      const bool decreasing = dsm && dsm->size() == 4 && std::is_sorted(dsm->rbegin(), dsm->rend()) &&
-                              std::adjacent_find(dsm->begin(), dsm->end()) == dsm->end();
-      if (dsm && dsm->size() == 4 && !decreasing)
-        d.error(sp.key_line("dsm_deg"), sp.key("dsm_deg"), "DSM1..DSM4 must decrease strictly");
-      if (decreasing && dsmd && dsmd->size() == 3)
-        if (const std::string why = spiral_spec_problem(spiral); !why.empty())
-          d.error(sp.key_line("dsmd_deg"), sp.key("dsmd_deg"), why);
-      if (auto m = sp.number("max_step_time_s", false)) {
-        if (!(*m > 0)) d.error(sp.key_line("max_step_time_s"), sp.key("max_step_time_s"), fmt::format("must be positive, found {}", *m));
-        spiral.max_step_time = *m;
-      }
+        for (std::size_t i = 0; i < 3; ++i) spiral.dsmd[i] = units::rad((*dsmd)[i]);
+      if (auto m = sp.number("max_step_time_s", false)) spiral.max_step_time = *m;
       sp.finish();
       spec.spiral = spiral;
     }
@@ -687,6 +592,11 @@ ShipFile parse(const toml::table& root, Diagnostics& d) {
     out.maneuvers = spec;
   }
   top.finish();
+  // The library's checks of what was read (shipman/model/validate.hpp), placed at the
+  // line of their key; a key whose value could not be read has had its message already.
+  for (const auto& list : {validate(ship, d.written_), validate(out.maneuvers, ship)})
+    for (const InputProblem& p : list)
+      if (!reported(d.problems(), p.key)) d.error(line_for(d.key_lines_, p.key), p.key, p.message);
   d.throw_if_any();
   out.warnings = d.warnings_;
   out.key_lines = d.key_lines_;
@@ -698,8 +608,7 @@ ShipFile parse(const toml::table& root, Diagnostics& d) {
 InputError with_lines(const InputError& e, const ShipFile& file) {
   std::vector<InputProblem> problems = e.problems();
   for (auto& p : problems)
-    if (p.line == 0)
-      if (auto it = file.key_lines.find(p.key); it != file.key_lines.end()) p.line = it->second;
+    if (p.line == 0) p.line = line_for(file.key_lines, p.key);
   return InputError(problems);
 }
 

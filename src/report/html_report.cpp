@@ -10,6 +10,7 @@
 #include "shipman/core/atomic_file.hpp"
 #include "shipman/core/errors.hpp"
 #include "shipman/core/units.hpp"
+#include "shipman/io/names.hpp"
 
 namespace shipman {
 namespace fs = std::filesystem;
@@ -301,7 +302,7 @@ std::string html_report(const Prediction& p, const std::vector<HtmlPlot>& plots)
     page.line("<p>X = T(1 − t) − R = XU·Δu′ + XUU·Δu′² + XUUU·Δu′³ (non-dimensional), Δu′ = (u − u₀)/u. " +
               esc(fmt::format("Approach speed u₀ = {:.2f} kn, wake fraction w = {:.3f}, thrust deduction t = {:.3f}; ",
                               p.ship.approach_speed / units::kKnot, prop.wake_fraction, prop.thrust_deduction)) +
-              esc(plant_text(prop.plant)) + "; open-water curves read by " + esc(interpolation_name(x.interpolation)) +
+              esc(plant_text(prop.plant)) + "; open-water curves read by " + esc(name_of(x.interpolation)) +
               ".</p>");
     std::vector<std::vector<std::string>> ow;
     for (std::size_t i = 0; i < prop.open_water.J.size(); ++i)

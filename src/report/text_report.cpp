@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "shipman/core/units.hpp"
+#include "shipman/io/names.hpp"
 
 namespace shipman {
 namespace {
@@ -239,7 +240,7 @@ std::string text_report(const Prediction& p) {
     pages.line(fmt::format("APPROACH SPEED U0 = {:.2f} KNOTS   WAKE COEFFICIENT W = {:.3f}   THRUST DEDUCTION T = {:.3f}",
                            p.ship.approach_speed / units::kKnot, prop.wake_fraction, prop.thrust_deduction));
     pages.line(plant_sentence(prop.plant));
-    pages.line(fmt::format("OPEN-WATER CURVES READ BY: {}", interpolation_name(x.interpolation)));
+    pages.line(fmt::format("OPEN-WATER CURVES READ BY: {}", name_of(x.interpolation)));
     pages.line("");
     pages.line(fmt::format("{:>10}{:>10}{:>10}", "J", "KT", "KQ"));
     for (std::size_t i = 0; i < prop.open_water.J.size(); ++i)

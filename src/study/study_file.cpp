@@ -20,7 +20,9 @@
 #include "io/toml_text.hpp"
 #include "shipman/core/errors.hpp"
 #include "shipman/core/units.hpp"
+#include "shipman/io/names.hpp"
 #include "shipman/io/ship_file.hpp"
+#include "shipman/model/validate.hpp"
 #include "study_text.hpp"
 
 namespace shipman {
@@ -274,81 +276,54 @@ std::string toml_text(const toml::node& n) {
 const std::vector<std::string> kOptionKeys = {"classic", "integrator", "step_s", "rtol", "max_step_s",
                                               "initial_rudder", "interpolation", "events"};
 
-/// Applies `options.NAME = value`; "" or the problem.
+/// Applies `options.NAME = value`; "" or the problem. Names come from shipman/io/names.hpp,
+/// bounds from shipman/model/validate.hpp (the same as the CLI's `--step`, `--rtol` ...).
 std::string apply_option(PredictionOptions& o, bool& interpolation_set, const std::string& name, const toml::node& v) {
-  auto choice = [&](const std::vector<std::string>& choices) -> std::optional<std::string> {
-    if (!v.is_string()) return std::nullopt;
-    const std::string s = *v.value<std::string>();
-    if (std::find(choices.begin(), choices.end(), s) == choices.end()) return std::nullopt;
-    return s;
-  };
-  auto expected_one_of = [&](const std::vector<std::string>& choices) {
+  // One of E's names: "" and the value set, or the problem.
+  auto named = [&]<class E>(E& target) -> std::string {
+    const std::vector<std::string> c = names_of<E>();
+    if (v.is_string())
+      if (const auto e = parse_name<E>(*v.value<std::string>())) {
+        target = *e;
+        return "";
+      }
     std::string e = "expected one of";
-    for (const auto& c : choices) e += " \"" + c + "\"";
+    for (const auto& n : c) e += " \"" + n + "\"";
     std::string found = type_name(v);
-    if (v.is_string()) found += toml_text::suggestion(*v.value<std::string>(), choices);
+    if (v.is_string()) found += toml_text::suggestion(*v.value<std::string>(), c);
     return e + ", found " + found;
   };
-  auto positive = [&](double lo, double hi) -> std::optional<double> {
-    if (!v.is_number()) return std::nullopt;
+  // A number within the library's bounds: "" and the value set, or the problem.
+  auto bounded = [&](std::string (*problem)(double), double& target) -> std::string {
+    if (!v.is_number()) {
+      const std::string why = problem(NAN);
+      return why.substr(0, why.rfind(", found ")) + ", found " + type_name(v);
+    }
     const double x = *v.value<double>();
-    if (!(x >= lo && x <= hi)) return std::nullopt;
-    return x;
+    if (std::string why = problem(x); !why.empty()) return why;
+    target = x;
+    return "";
   };
   if (name == "classic") {
     if (!v.is_boolean()) return fmt::format("expected true or false, found {}", type_name(v));
     if (*v.value<bool>()) o = classic_1965_options();
     return "";
   }
-  if (name == "integrator") {
-    const std::vector<std::string> c{"adaptive", "classic"};
-    const auto s = choice(c);
-    if (!s) return expected_one_of(c);
-    o.integrator.kind = *s == "classic" ? IntegratorKind::Classic : IntegratorKind::Adaptive;
-    return "";
-  }
-  if (name == "step_s") {
-    const auto x = positive(1e-6, 100);
-    if (!x) return fmt::format("expected a time step in seconds, 1e-6 to 100, found {}", type_name(v));
-    o.integrator.classic_step = *x;
-    return "";
-  }
+  if (name == "integrator") return named(o.integrator.kind);
+  if (name == "step_s") return bounded(classic_step_problem, o.integrator.classic_step);
   if (name == "rtol") {
-    const auto x = positive(1e-14, 1e-2);
-    if (!x) return fmt::format("expected a tolerance from 1e-14 to 1e-2, found {}", type_name(v));
-    o.integrator.rel_tol = o.integrator.abs_tol = *x;
-    return "";
+    const std::string why = bounded(tolerance_problem, o.integrator.rel_tol);
+    o.integrator.abs_tol = o.integrator.rel_tol;
+    return why;
   }
-  if (name == "max_step_s") {
-    const auto x = positive(1e-6, 1e4);
-    if (!x || *x <= 0) return fmt::format("expected a positive step in seconds, found {}", type_name(v));
-    o.integrator.max_step = *x;
-    return "";
-  }
-  if (name == "initial_rudder") {
-    const std::vector<std::string> c{"exact", "rounded"};
-    const auto s = choice(c);
-    if (!s) return expected_one_of(c);
-    o.initial_rudder = *s == "rounded" ? InitialRudder::NeutralRounded : InitialRudder::Neutral;
-    return "";
-  }
+  if (name == "max_step_s") return bounded(max_step_problem, o.integrator.max_step);
+  if (name == "initial_rudder") return named(o.initial_rudder);
   if (name == "interpolation") {
-    const std::vector<std::string> c{"quartic-in-J2", "linear", "lagrange3", "lagrange4", "natural-spline"};
-    const auto s = choice(c);
-    if (!s) return expected_one_of(c);
-    for (auto m : {Interpolation::QuarticInJ2, Interpolation::Linear, Interpolation::Lagrange3, Interpolation::Lagrange4,
-                   Interpolation::NaturalSpline})
-      if (interpolation_name(m) == *s) o.interpolation = m;
-    interpolation_set = true;
-    return "";
+    const std::string why = named(o.interpolation);
+    if (why.empty()) interpolation_set = true;
+    return why;
   }
-  if (name == "events") {
-    const std::vector<std::string> c{"interpolated", "first_step_reached"};
-    const auto s = choice(c);
-    if (!s) return expected_one_of(c);
-    o.events = *s == "interpolated" ? EventLocation::Interpolated : EventLocation::FirstSample;
-    return "";
-  }
+  if (name == "events") return named(o.events);
   return fmt::format("unknown option{}", toml_text::suggestion(name, kOptionKeys));
 }
 

@@ -1,0 +1,250 @@
+#include "shipman/model/validate.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+
+#include "shipman/core/units.hpp"
+
+namespace shipman {
+namespace {
+
+/// Problems under construction; file and line are left to the reader of a file.
+class Problems {
+ public:
+  void add(std::string key, std::string message) { list.push_back({"", 0, std::move(key), std::move(message)}); }
+  std::vector<InputProblem> list;
+};
+
+/// Degrees as a user typed them: the round trip through radians undone to 1e-9.
+std::string deg_text(double radians) { return fmt::format("{}", std::round(units::deg(radians) * 1e9) / 1e9); }
+
+std::string indexed(const std::string& key, std::size_t i) { return fmt::format("{}[{}]", key, i); }
+
+/// "must be positive, found ..." for a quantity: as written when known, else in SI.
+void positive(Problems& P, const WrittenAs& w, const std::string& key, const std::optional<double>& v,
+              std::string_view si_unit) {
+  if (!v || *v > 0) return;
+  const auto it = w.text.find(key);
+  P.add(key, fmt::format("must be positive, found {}",
+                         it != w.text.end() ? "\"" + it->second + "\"" : fmt::format("{:g} {}", *v, si_unit)));
+}
+
+void increasing(Problems& P, const std::string& key, const std::vector<double>& v, double factor) {
+  for (std::size_t i = 1; i < v.size(); ++i)
+    if (!(v[i] > v[i - 1])) {
+      P.add(indexed(key, i), fmt::format("values must be strictly increasing, found {:.6g} after {:.6g}", v[i] / factor,
+                                         v[i - 1] / factor));
+      return;
+    }
+}
+
+void validate_propulsion(Problems& P, const ShipData& ship, const WrittenAs& w) {
+  const PropulsionData& prop = *ship.propulsion;
+  if (!ship.particulars.propeller_diameter)
+    P.add("propeller.diameter", "missing; the X fit from [resistance] needs the propeller diameter");
+  if (!(prop.wake_fraction >= 0 && prop.wake_fraction < 1))
+    P.add("propeller.wake_fraction", fmt::format("must be in [0, 1), found {}", prop.wake_fraction));
+  if (!(prop.thrust_deduction >= 0 && prop.thrust_deduction < 1))
+    P.add("propeller.thrust_deduction", fmt::format("must be in [0, 1), found {}", prop.thrust_deduction));
+  positive(P, w, "particulars.water_density", prop.water_density, "kg/m^3");
+  // The EHP table, quoted in the file's units.
+  const double sf = w.ehp_speed_unit.empty() ? 1.0 : units::to_si(units::Dimension::Speed, w.ehp_speed_unit).value_or(1.0);
+  const double pf = w.ehp_power_unit.empty() ? 1.0 : units::to_si(units::Dimension::Power, w.ehp_power_unit).value_or(1.0);
+  const auto& speeds = prop.speeds;
+  const auto& power = prop.effective_power;
+  if (speeds.size() != power.size())
+    P.add("resistance.effective_power",
+          fmt::format("expected as many values as resistance.speed ({}), found {}", speeds.size(), power.size()));
+  if (speeds.size() < 4)
+    P.add("resistance.speed",
+          fmt::format("the cubic fit with a constant term needs at least 4 speeds, found {}", speeds.size()));
+  increasing(P, "resistance.speed", speeds, sf);
+  for (std::size_t i = 0; i < speeds.size(); ++i)
+    if (!(speeds[i] > 0)) {
+      P.add(indexed("resistance.speed", i), fmt::format("must be positive, found {:.6g}", speeds[i] / sf));
+      break;
+    }
+  for (std::size_t i = 0; i < power.size(); ++i)
+    if (!(power[i] > 0)) {
+      P.add(indexed("resistance.effective_power", i), fmt::format("must be positive, found {:.6g}", power[i] / pf));
+      break;
+    }
+  const double u0 = ship.approach_speed;
+  if (u0 > 0 && !speeds.empty() && (u0 < speeds.front() * (1 - 1e-9) || u0 > speeds.back() * (1 + 1e-9))) {
+    const std::string unit = w.ehp_speed_unit.empty() ? "m/s" : w.ehp_speed_unit;
+    P.add("resistance.speed", fmt::format("the EHP table ({:.4g} to {:.4g} {}) must include the approach speed {:.4g} {}",
+                                          speeds.front() / sf, speeds.back() / sf, unit, u0 / sf, unit));
+  }
+  // The open-water curves.
+  const auto& ow = prop.open_water;
+  if (ow.KT.size() != ow.J.size() || ow.KQ.size() != ow.J.size())
+    P.add("open_water.KT", fmt::format("J, KT and KQ must have the same length, found {}, {}, {}", ow.J.size(),
+                                       ow.KT.size(), ow.KQ.size()));
+  increasing(P, "open_water.J", ow.J, 1.0);
+  if (!ow.J.empty() && !(ow.J.front() > 0))
+    P.add("open_water.J", fmt::format("advance ratios must be positive, found {}", ow.J.front()));
+  if (!(prop.max_extrapolation >= 0))
+    P.add("open_water.max_extrapolation", fmt::format("must be >= 0, found {}", prop.max_extrapolation));
+}
+
+/// A rudder angle [rad] of `key` against the gear's maximum.
+void within_gear(Problems& P, const ShipData& ship, const std::string& key, double angle) {
+  if (std::abs(angle) > ship.steering.max_angle * (1 + 1e-12) + 1e-15)
+    P.add(key, fmt::format("rudder angle {} deg exceeds steering.max_angle ({} deg)", deg_text(std::abs(angle)),
+                           deg_text(ship.steering.max_angle)));
+}
+
+void positive_time(Problems& P, const std::string& key, double seconds) {
+  if (!(seconds > 0)) P.add(key, fmt::format("must be positive, found {}", seconds));
+}
+
+std::string bounded(double v, double lo, double hi, std::string_view expected) {
+  if (v >= lo && v <= hi) return "";
+  return fmt::format("expected {}, found {}", expected, v);
+}
+
+}  // namespace
+
+std::vector<InputProblem> validate(const ShipData& ship, const WrittenAs& w) {
+  Problems P;
+  const Particulars& pp = ship.particulars;
+  positive(P, w, "particulars.length_between_perpendiculars", pp.length_between_perpendiculars, "m");
+  for (const auto& [key, v] : {std::pair{"particulars.length_waterline", pp.length_waterline},
+                               {"particulars.beam", pp.beam},
+                               {"particulars.draft_forward", pp.draft_forward},
+                               {"particulars.draft_aft", pp.draft_aft},
+                               {"particulars.radius_of_gyration", pp.radius_of_gyration}})
+    positive(P, w, key, v, "m");
+  positive(P, w, "particulars.displacement", pp.displacement, "kg");
+  if (pp.propeller_count < 1)
+    P.add("propeller.count", fmt::format("expected a whole number >= 1, found {}", pp.propeller_count));
+  positive(P, w, "propeller.diameter", pp.propeller_diameter, "m");
+  positive(P, w, "approach.speed", ship.approach_speed, "m/s");
+
+  const SteeringGear& g = ship.steering;
+  positive(P, w, "steering.rate", g.rate, "rad/s");
+  if (!(g.time_lag >= 0)) P.add("steering.time_lag", fmt::format("must be >= 0 s, found {}", g.time_lag));
+  positive(P, w, "steering.max_angle", g.max_angle, "rad");
+  if (g.max_angle > units::rad(90))
+    P.add("steering.max_angle", fmt::format("must be at most 90 deg, found {:.1f} deg", units::deg(g.max_angle)));
+  if (g.model == SteeringModel::Servo) positive(P, w, "steering.servo_time_constant", g.servo_time_constant, "s");
+
+  // The mass matrix: diagonal positive, the sway-yaw block positive definite.
+  const Coefficients& c = ship.coefficients;
+  const double scale = w.coefficient_scale;
+  if (!(c[Coef::XUDOT] > 0))
+    P.add("coefficients.XUDOT", fmt::format("XUDOT = m' - Xudot' must be positive, found {}", c[Coef::XUDOT] / scale));
+  if (!(c[Coef::YVDOT] > 0))
+    P.add("coefficients.YVDOT", fmt::format("YVDOT = m' - Yvdot' must be positive, found {}", c[Coef::YVDOT] / scale));
+  if (!(c[Coef::NRDOT] > 0))
+    P.add("coefficients.NRDOT", fmt::format("NRDOT = Iz' - Nrdot' must be positive, found {}", c[Coef::NRDOT] / scale));
+  const double det = c[Coef::YVDOT] * c[Coef::NRDOT] - c[Coef::YRDOT] * c[Coef::NVDOT];
+  if (c[Coef::YVDOT] > 0 && c[Coef::NRDOT] > 0 && !(det > 0))
+    P.add("coefficients.YRDOT", fmt::format("the sway-yaw mass matrix must be positive definite: YVDOT NRDOT - YRDOT NVDOT "
+                                            "= {:.6g}{}",
+                                            det / (scale * scale), scale != 1 ? " (in the file's scale squared)" : ""));
+  for (std::size_t i = 0; i < kCoefficientCount; ++i)
+    if (!std::isfinite(c[static_cast<Coef>(i)]))
+      P.add(std::string("coefficients.") + std::string(coefficient_name(static_cast<Coef>(i))), "must be a finite number");
+
+  if (ship.propulsion) validate_propulsion(P, ship, w);
+  return P.list;
+}
+
+std::vector<InputProblem> validate(const PredictionSpec& spec, const ShipData& ship) {
+  Problems P;
+  const std::string tp = "maneuvers.turning_parameter_rudder_deg";
+  for (std::size_t i = 0; i < spec.turning_parameter_rudders.size(); ++i) {
+    const double a = spec.turning_parameter_rudders[i];
+    if (!(a > 0))
+      P.add(indexed(tp, i), fmt::format("expected a positive magnitude (each is run to port and starboard), found {}",
+                                        deg_text(a)));
+    within_gear(P, ship, indexed(tp, i), a);
+  }
+  const std::string tc = "maneuvers.turning_circle_rudder_deg";
+  for (std::size_t i = 0; i < spec.turning_circle_rudders.size(); ++i) {
+    if (spec.turning_circle_rudders[i] == 0) P.add(indexed(tc, i), "a turning circle needs a non-zero rudder angle");
+    within_gear(P, ship, indexed(tc, i), spec.turning_circle_rudders[i]);
+  }
+  if (!(spec.turning_heading_change >= units::rad(180) * (1 - 1e-12)))
+    P.add("maneuvers.turning_heading_change_deg",
+          fmt::format("must be at least 180 deg (the tactical diameter), found {}", deg_text(spec.turning_heading_change)));
+  positive_time(P, "maneuvers.turning_time_limit_s", spec.turning_time_limit);
+  positive_time(P, "maneuvers.history_interval_s", spec.history_interval);
+  const std::string po = "maneuvers.pull_out_rudder_deg";
+  for (std::size_t i = 0; i < spec.pull_out_rudders.size(); ++i) {
+    if (spec.pull_out_rudders[i] == 0)
+      P.add(indexed(po, i), "a pull-out needs a non-zero rudder angle (port +, starboard -)");
+    within_gear(P, ship, indexed(po, i), spec.pull_out_rudders[i]);
+  }
+  if (!spec.pull_out_rudders.empty()) {
+    positive_time(P, "maneuvers.pull_out_turn_time_s", spec.pull_out_turn_time);
+    positive_time(P, "maneuvers.pull_out_decay_time_s", spec.pull_out_decay_time);
+  }
+  for (std::size_t i = 0; i < spec.zigzags.size(); ++i) {
+    const ZigzagSpec& z = spec.zigzags[i];
+    const std::string key = fmt::format("maneuvers.zigzag[{}]", i);
+    if (!(z.rudder > 0)) P.add(key + ".rudder_deg", fmt::format("must be positive, found {}", deg_text(z.rudder)));
+    within_gear(P, ship, key + ".rudder_deg", z.rudder);
+    if (!(z.heading > 0)) P.add(key + ".heading_deg", fmt::format("must be positive, found {}", deg_text(z.heading)));
+    if (!(z.duration > 0)) P.add(key + ".duration_s", fmt::format("must be positive, found {}", z.duration));
+    if (z.first_side != 1 && z.first_side != -1)
+      P.add(key + ".first", fmt::format("expected +1 (port) or -1 (starboard), found {}", z.first_side));
+  }
+  if (spec.spiral) {
+    const SpiralSpec& s = *spec.spiral;
+    const std::string dsm = "maneuvers.spiral.dsm_deg", dsmd = "maneuvers.spiral.dsmd_deg";
+    for (double a : s.dsm) within_gear(P, ship, dsm, a);
+    bool steps_positive = true;
+    for (double d : s.dsmd)
+      if (!(d > 0)) {
+        P.add(dsmd, fmt::format("steps must be positive, found {}", deg_text(d)));
+        steps_positive = false;
+      }
+    const bool decreasing = s.dsm[0] > s.dsm[1] && s.dsm[1] > s.dsm[2] && s.dsm[2] > s.dsm[3];
+    if (!decreasing) P.add(dsm, "DSM1..DSM4 must decrease strictly");
+    if (decreasing && steps_positive)
+      if (const std::string why = spiral_spec_problem(s); !why.empty()) P.add(dsmd, why);
+    if (s.max_step_time) positive_time(P, "maneuvers.spiral.max_step_time_s", *s.max_step_time);
+  }
+  if (spec.reverse_spiral) {
+    const ReverseSpiralSpec& r = *spec.reverse_spiral;
+    const std::string key = "maneuvers.reverse_spiral";
+    if (r.yaw_rates.empty()) P.add(key + ".step_deg_s", "the sweep has no yaw rates");
+    if (r.yaw_rates.size() > kMaxSweepRates)
+      P.add(key + ".step_deg_s", fmt::format("{} yaw rates; at most {} are run", r.yaw_rates.size(), kMaxSweepRates));
+    positive_time(P, key + ".max_time_s", r.max_time);
+    if (!(r.kp > 0)) P.add(key + ".gain_s", fmt::format("must be positive, found {}", r.kp));
+  }
+  return P.list;
+}
+
+std::string classic_step_problem(double seconds) {
+  return bounded(seconds, 1e-6, 100, "a time step in seconds, 1e-6 to 100");
+}
+std::string tolerance_problem(double tolerance) {
+  return bounded(tolerance, 1e-14, 1e-2, "a tolerance from 1e-14 to 1e-2");
+}
+std::string max_step_problem(double seconds) {
+  return bounded(seconds, 1e-6, 1e4, "a largest step in seconds, 1e-6 to 1e4");
+}
+
+std::vector<InputProblem> validate(const PredictionOptions& o) {
+  Problems P;
+  if (auto why = classic_step_problem(o.integrator.classic_step); !why.empty()) P.add("options.step_s", why);
+  if (auto why = tolerance_problem(o.integrator.rel_tol); !why.empty()) P.add("options.rtol", why);
+  else if (auto why_abs = tolerance_problem(o.integrator.abs_tol); !why_abs.empty()) P.add("options.rtol", why_abs);
+  if (auto why = max_step_problem(o.integrator.max_step); !why.empty()) P.add("options.max_step_s", why);
+  return P.list;
+}
+
+std::string yaw_rate_sweep_problem(double from, double to, double step) {
+  if (!(step > 0)) return fmt::format("must be positive, found {}", step);
+  if (!std::isfinite(from) || !std::isfinite(to)) return "FROM and TO must be finite";
+  const std::size_t n = yaw_rate_sweep_size(from, to, step);
+  if (n > kMaxSweepRates) return fmt::format("{} yaw rates from {} to {} deg/s; at most {} are run", n, from, to, kMaxSweepRates);
+  return "";
+}
+
+}  // namespace shipman

@@ -1,0 +1,123 @@
+// Validation in the library (issue 10, item 2): a ship, maneuvers or options built in code
+// are checked by the same functions as the files and the CLI, and predict() refuses bad
+// ones with an InputError naming the key.
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "../support/reference.hpp"
+#include "shipman/core/errors.hpp"
+#include "shipman/core/units.hpp"
+#include "shipman/io/names.hpp"
+#include "shipman/io/ship_file.hpp"
+#include "shipman/model/validate.hpp"
+#include "shipman/prediction.hpp"
+
+using namespace shipman;
+
+namespace {
+
+ShipData mariner() { return load_ship_file(test::mariner_path()).ship; }
+
+/// The message of the InputError predict() throws, "" when it runs.
+std::string predict_error(const ShipData& ship, const PredictionSpec& spec = {}, const PredictionOptions& o = {}) {
+  try {
+    (void)predict(ship, spec, o);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+bool has_key(const std::vector<InputProblem>& problems, const std::string& key) {
+  for (const auto& p : problems)
+    if (p.key == key) return true;
+  return false;
+}
+
+}  // namespace
+
+TEST(Validate, MarinerAndItsManeuversAreValid) {
+  const ShipFile f = load_ship_file(test::mariner_path());
+  EXPECT_TRUE(validate(f.ship).empty());
+  EXPECT_TRUE(validate(f.maneuvers, f.ship).empty());
+  EXPECT_TRUE(validate(PredictionOptions{}).empty());
+  EXPECT_TRUE(validate(classic_1965_options()).empty());
+}
+
+TEST(Validate, PredictRefusesASingularMassMatrix) {
+  ShipData ship = mariner();
+  // YVDOT NRDOT - YRDOT NVDOT = 0: the sway-yaw block is singular.
+  ship.coefficients[Coef::YRDOT] = ship.coefficients[Coef::YVDOT];
+  ship.coefficients[Coef::NVDOT] = ship.coefficients[Coef::NRDOT];
+  const std::string m = predict_error(ship);
+  EXPECT_NE(m.find("coefficients.YRDOT: the sway-yaw mass matrix must be positive definite"), std::string::npos) << m;
+  // A diagonal term <= 0, named by its key.
+  ship = mariner();
+  ship.coefficients[Coef::NRDOT] = -ship.coefficients[Coef::NRDOT];
+  const std::string n = predict_error(ship);
+  EXPECT_NE(n.find("coefficients.NRDOT: NRDOT = Iz' - Nrdot' must be positive"), std::string::npos) << n;
+}
+
+TEST(Validate, PredictRefusesARudderRateOfZero) {
+  ShipData ship = mariner();
+  ship.steering.rate = 0;
+  const std::string m = predict_error(ship);
+  EXPECT_NE(m.find("steering.rate: must be positive, found 0 rad/s"), std::string::npos) << m;
+  EXPECT_EQ(m.find("wrong sign"), std::string::npos) << m;
+}
+
+TEST(Validate, EveryProblemIsReportedAtOnce) {
+  ShipData ship = mariner();
+  ship.steering.rate = -1;
+  ship.steering.time_lag = -2;
+  ship.approach_speed = 0;
+  ship.coefficients[Coef::XUDOT] = 0;
+  const auto problems = validate(ship);
+  EXPECT_TRUE(has_key(problems, "steering.rate"));
+  EXPECT_TRUE(has_key(problems, "steering.time_lag"));
+  EXPECT_TRUE(has_key(problems, "approach.speed"));
+  EXPECT_TRUE(has_key(problems, "coefficients.XUDOT"));
+  for (const auto& p : problems) EXPECT_EQ(p.line, 0);
+}
+
+TEST(Validate, ManeuversAgainstTheSteeringGear) {
+  const ShipData ship = mariner();
+  PredictionSpec spec;
+  spec.turning_circle_rudders = {units::rad(60.0)};
+  spec.pull_out_rudders = {0.0};
+  spec.zigzags.push_back({units::rad(20.0), 0.0, -1, 550});
+  const auto problems = validate(spec, ship);
+  EXPECT_TRUE(has_key(problems, "maneuvers.turning_circle_rudder_deg[0]"));
+  EXPECT_TRUE(has_key(problems, "maneuvers.pull_out_rudder_deg[0]"));
+  EXPECT_TRUE(has_key(problems, "maneuvers.zigzag[0].heading_deg"));
+  const std::string m = predict_error(ship, spec);
+  EXPECT_NE(m.find("maneuvers.turning_circle_rudder_deg[0]: rudder angle 60 deg exceeds steering.max_angle (40 deg)"),
+            std::string::npos) << m;
+}
+
+TEST(Validate, OptionBoundsAreOneSet) {
+  PredictionOptions o;
+  o.integrator.classic_step = 0;
+  o.integrator.rel_tol = 1;
+  o.integrator.max_step = -5;
+  const auto problems = validate(o);
+  EXPECT_TRUE(has_key(problems, "options.step_s"));
+  EXPECT_TRUE(has_key(problems, "options.rtol"));
+  EXPECT_TRUE(has_key(problems, "options.max_step_s"));
+  EXPECT_EQ(tolerance_problem(0), "expected a tolerance from 1e-14 to 1e-2, found 0");
+  EXPECT_EQ(classic_step_problem(1), "");
+  EXPECT_NE(predict_error(mariner(), {}, o).find("options.step_s"), std::string::npos);
+}
+
+TEST(Validate, EnumNamesReadBothWays) {
+  for (const auto& e : EnumNames<Interpolation>::table) {
+    EXPECT_EQ(parse_name<Interpolation>(e.name), e.value);
+    EXPECT_EQ(interpolation_name(e.value), e.name);  // propulsion's own name agrees
+  }
+  EXPECT_EQ(name_of(IntegratorKind::Classic), "classic");
+  EXPECT_EQ(name_of(EventLocation::FirstSample), "first_step_reached");
+  EXPECT_EQ(parse_name<SteeringModel>("servo"), SteeringModel::Servo);
+  EXPECT_FALSE(parse_name<SpeedScaling>("forward-speed"));
+}
