@@ -59,6 +59,7 @@ add_library(shipman
   src/io/ship_file.cpp
   src/io/results_json.cpp
   src/io/toml_text.cpp
+  src/io/toml_reader.cpp
   src/io/history_csv.cpp
   src/report/text_report.cpp
   src/report/plots.cpp
@@ -67,6 +68,11 @@ add_library(shipman
   src/imo_runs.cpp
   src/analysis/imo.cpp
   src/study/study_file.cpp
+  src/study/study_random.cpp
+  src/study/toml_path.cpp
+  src/study/study_options.cpp
+  src/study/study_cases.cpp
+  src/study/monte_carlo.cpp
   src/study/study_run.cpp
   src/study/metrics.cpp
   src/study/study_summary.cpp

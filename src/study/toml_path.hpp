@@ -1,0 +1,53 @@
+#pragma once
+// Key paths into a TOML table ("coefficients.NRDOT", "maneuvers.zigzag[0].rudder_deg"):
+// parsing, reading, setting, matching patterns, and the text of values. Private to the
+// study module.
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <toml++/toml.h>
+#include <utility>
+#include <vector>
+
+#include "shipman/core/units.hpp"
+
+namespace shipman::study_detail {
+
+struct Segment {
+  std::string name;
+  std::optional<std::size_t> index;
+};
+using Path = std::vector<Segment>;
+
+/// Parses a dotted key; nothing and a reason in `why` when it is not one.
+std::optional<Path> parse_path(std::string_view key, std::string& why);
+
+/// The key of the first `count` segments of `p`.
+std::string path_text(const Path& p, std::size_t count = std::string::npos);
+
+/// The node at `path`, or nullptr.
+const toml::node* get_path(const toml::table& root, const Path& path);
+
+/// Sets the node at `path` to a copy of `value`, creating tables on the way. False and a
+/// reason when the path goes through something that is not a table, or past an array's end.
+bool set_path(toml::table& root, const Path& path, const toml::node& value, std::string& why);
+
+/// "*" matches any run of characters.
+bool glob_match(std::string_view pattern, std::string_view s);
+
+/// Dotted keys of the numeric and quantity leaves of `t` (arrays are not entered).
+void leaf_keys(const toml::table& t, const std::string& prefix, std::vector<std::string>& out);
+
+/// "15.0 kn" -> 15.0 and "kn"; nothing when not a quantity.
+std::optional<std::pair<double, std::string>> split_quantity(const std::string& text);
+
+/// The dimension a unit belongs to (units are unique across dimensions).
+std::optional<units::Dimension> dimension_of(std::string_view unit);
+
+std::string number_text(double v);
+
+/// The TOML text of a value, for the summary ("\"diesel\"", "92.7", "[5, 1, 5]").
+std::string value_text(const toml::node& n);
+
+}  // namespace shipman::study_detail
