@@ -48,27 +48,29 @@ std::string base64(std::string_view bytes) {
   return out;
 }
 
-/// Units of the page: the ship file's report_units, as the text report (docs/report.md).
+/// Units of the page: the ship file's report_units, from the display-unit table
+/// (shipman/model/ship.hpp) as the text report (docs/report.md).
 struct Units {
   bool imperial;
   double length;
-  const char* length_name;
+  std::string length_name;
   double force;
-  const char* force_name;
+  std::string force_name;
   double torque;
-  const char* torque_name;
+  std::string torque_name;
   double power;
-  const char* power_name;
-  explicit Units(bool imp)
-      : imperial(imp),
-        length(imp ? units::kFoot : 1.0),
-        length_name(imp ? "ft" : "m"),
-        force(imp ? units::kPoundForce : 1e3),
-        force_name(imp ? "lbf" : "kN"),
-        torque(imp ? units::kPoundForce * units::kFoot : 1e3),
-        torque_name(imp ? "lbf·ft" : "kN·m"),
-        power(imp ? units::kHorsepower : 1e3),
-        power_name(imp ? "hp" : "kW") {}
+  std::string power_name;
+  explicit Units(bool imp) : Units(display_units(DisplayUnits{imp})) {}
+  explicit Units(const DisplayUnitSet& u)
+      : imperial(u.imperial),
+        length(u.length.si),
+        length_name(u.length.name),
+        force(u.force.si),
+        force_name(u.force.name),
+        torque(u.torque.si),
+        torque_name(u.torque.name),
+        power(u.power.si),
+        power_name(u.power.name) {}
 };
 
 /// "−" for a missing value, else the formatted number (minus sign as U+2212).
@@ -275,7 +277,8 @@ std::string html_report(const Prediction& p, const std::vector<HtmlPlot>& plots)
     item("draft at A.P.", pp.draft_aft, u.length, u.length_name, 2);
     item("L.C.G. from the origin (+ forward)", pp.lcg, u.length, u.length_name, 2);
     item("radius of gyration", pp.radius_of_gyration, u.length, u.length_name, 2);
-    item("displacement", pp.displacement, u.imperial ? units::kLongTon : 1000.0, u.imperial ? "long tons" : "t", 0);
+    item("displacement", pp.displacement, display_units(p.ship.display).displacement.si,
+         std::string(display_units(p.ship.display).displacement.name), 0);
     item("number of propellers", static_cast<double>(pp.propeller_count), 1.0, "", 0);
     item("propeller diameter", pp.propeller_diameter, u.length, u.length_name, 2);
     item("pitch ratio at 0.7 R", pp.pitch_ratio, 1.0, "", 3);

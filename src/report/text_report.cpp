@@ -13,27 +13,29 @@ namespace {
 
 using units::deg;
 
-/// Units of the printed report.
+/// Units of the printed report: the display-unit table (shipman/model/ship.hpp) in the
+/// report's own spelling, forces and torques imperial in units of 1e5 as XPMC printed them.
 struct Printing {
   bool imperial;
   double length;  // SI per printed length unit
-  const char* length_name;
+  std::string length_name;
   double force;   // SI per printed force unit (1e5 lb, or kN)
-  const char* force_name;
+  std::string force_name;
   double torque;
-  const char* torque_name;
+  std::string torque_name;
   double power;
-  const char* power_name;
-  explicit Printing(bool imp)
-      : imperial(imp),
-        length(imp ? units::kFoot : 1.0),
-        length_name(imp ? "FT" : "M"),
-        force(imp ? 1e5 * units::kPoundForce : 1e3),
-        force_name(imp ? "*10-5 LB" : "KN"),
-        torque(imp ? 1e5 * units::kPoundForce * units::kFoot : 1e3),
-        torque_name(imp ? "*10-5 LB*FT" : "KN*M"),
-        power(imp ? units::kHorsepower : 1e3),
-        power_name(imp ? "HP" : "KW") {}
+  std::string power_name;
+  explicit Printing(bool imp) : Printing(display_units(DisplayUnits{imp})) {}
+  explicit Printing(const DisplayUnitSet& u)
+      : imperial(u.imperial),
+        length(u.length.si),
+        length_name(u.length.report_name),
+        force(u.imperial ? 1e5 * u.force.si : u.force.si),
+        force_name(u.imperial ? "*10-5 " + std::string(u.force.report_name) : std::string(u.force.report_name)),
+        torque(u.imperial ? 1e5 * u.force.si * u.length.si : u.torque.si),
+        torque_name(u.imperial ? "*10-5 " + std::string(u.torque.report_name) : std::string(u.torque.report_name)),
+        power(u.power.si),
+        power_name(u.power.report_name) {}
 };
 
 class Pages {
@@ -194,7 +196,7 @@ std::string text_report(const Prediction& p) {
   contents.emplace_back("PRINCIPLE SHIP DATA (IN CONDITION TESTED)", pages.begin("ship data"));
   pages.line("PRINCIPLE SHIP DATA (IN CONDITION TESTED)");
   pages.line("");
-  auto item = [&](const std::string& name, const std::optional<double>& v, double scale, const char* unit,
+  auto item = [&](const std::string& name, const std::optional<double>& v, double scale, const std::string& unit,
                   const char* format = "{:12.2f}") {
     pages.line(fmt::format("  {} = {}  {}", dotted(name),
                            v ? fmt::format(fmt::runtime(format), *v / scale) : fmt::format("{:>12}", "-"), unit));
@@ -206,7 +208,8 @@ std::string text_report(const Prediction& p) {
   item("DRAFT AT A.P.", pp.draft_aft, pr.length, pr.length_name);
   item("L.C.G. (FROM ORIGIN, POSITIVE FORWARD)", pp.lcg, pr.length, pr.length_name);
   item("RADIUS OF GYRATION", pp.radius_of_gyration, pr.length, pr.length_name);
-  item("DISPLACEMENT", pp.displacement, pr.imperial ? units::kLongTon : 1000.0, pr.imperial ? "TONS" : "T",
+  item("DISPLACEMENT", pp.displacement, display_units(p.ship.display).displacement.si,
+       std::string(display_units(p.ship.display).displacement.report_name),
        "{:12.0f}");
   item("NUMBER OF PROPELLERS", static_cast<double>(pp.propeller_count), 1.0, "", "{:12.0f}");
   item("PROPELLER DIAMETER", pp.propeller_diameter, pr.length, pr.length_name);

@@ -11,6 +11,7 @@
 #include "shipman/core/units.hpp"
 #include "shipman/report/plots.hpp"
 #include "shipman/study/results.hpp"
+#include "study_text.hpp"
 
 namespace shipman {
 namespace {
@@ -36,15 +37,10 @@ std::optional<Figure> histogram_figure(const StudyResults& r, const std::string&
         if (c.role == CaseRole::Nominal) nominal = *x;
       }
   if (v.size() < 2) return std::nullopt;
-  double factor = 1;
-  std::string unit;
-  if (ends_with(metric, "_m")) {
-    factor = r.display.imperial ? 1 / units::kFoot : 1;
-    unit = r.display.imperial ? "ft" : "m";
-  } else if (ends_with(metric, "_deg_s")) unit = "deg/s";
-  else if (ends_with(metric, "_deg")) unit = "deg";
-  else if (ends_with(metric, "_kn")) unit = "kn";
-  else if (ends_with(metric, "_s")) unit = "s";
+  // As the summary shows it (study_text.hpp; units from shipman/model/ship.hpp).
+  const study_text::Display shown = study_text::display_of(metric, r.display);
+  const double factor = shown.factor;
+  const std::string& unit = shown.unit;
   for (double& x : v) x *= factor;
   std::sort(v.begin(), v.end());
   const double lo = v.front(), hi = v.back();
@@ -59,7 +55,7 @@ std::optional<Figure> histogram_figure(const StudyResults& r, const std::string&
   f.subtitle = r.title;
   // The name without its SI suffix, the unit as displayed.
   std::string bare = metric;
-  for (const char* suffix : {"_m", "_deg_s", "_deg", "_kn", "_s"})
+  for (const char* suffix : {"_m", "_deg_s", "_deg", "_kn", "_rpm", "_s"})
     if (ends_with(bare, suffix)) {
       bare.resize(bare.size() - std::string_view(suffix).size());
       break;

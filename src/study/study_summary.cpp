@@ -61,22 +61,8 @@ bool ends_with(const std::string& s, std::string_view suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-/// Display conversion of a metric for the text report: lengths in ft when the ship's
-/// report units are imperial; C in 1e-5 as the report prints it.
-struct Display {
-  double factor = 1;
-  std::string unit;
-};
-Display display_of(const std::string& metric, const DisplayUnits& units) {
-  if (metric == "stability_C") return {1e5, "e-5"};
-  if (ends_with(metric, "_m")) return units.imperial ? Display{1 / units::kFoot, "ft"} : Display{1, "m"};
-  if (ends_with(metric, "_deg_s")) return {1, "deg/s"};
-  if (ends_with(metric, "_deg")) return {1, "deg"};
-  if (ends_with(metric, "_kn")) return {1, "kn"};
-  if (ends_with(metric, "_rpm")) return {1, "rpm"};
-  if (ends_with(metric, "_s")) return {1, "s"};
-  return {1, ""};
-}
+using study_text::Display;
+using study_text::display_of;
 
 std::string fixed(double v, int width) {
   // Enough digits for the magnitude, never more than 5 significant ones.
@@ -262,7 +248,7 @@ std::string study_report(const StudyResults& r) {
   }
   if (per_case && !keys.empty()) {
     line(fmt::format("KEY PARAMETERS PER CASE (LENGTHS IN {}, SPEEDS IN KN, ANGLES IN DEG, TIMES IN S, RATES IN DEG/S; C IN 1E-5)",
-                     r.display.imperial ? "FT" : "M"));
+                     display_units(r.display).length.report_name));
     line("");
     for (const auto& [metric, head] : keys) line(fmt::format("  {:<8} {}", head, metric));
     line("");
@@ -305,7 +291,8 @@ std::string study_report(const StudyResults& r) {
   const auto stats = study_statistics(r);
   if (!stats.empty()) {
     line(fmt::format("MONTE-CARLO STATISTICS OVER THE SAMPLES THAT MEASURED EACH PARAMETER (N); NOMINAL = EVERY INPUT AT ITS MEAN"));
-    line(fmt::format("(LENGTHS IN {}; PERCENTILES LINEAR BETWEEN ORDER STATISTICS; SD WITH N - 1)", r.display.imperial ? "FT" : "M"));
+    line(fmt::format("(LENGTHS IN {}; PERCENTILES LINEAR BETWEEN ORDER STATISTICS; SD WITH N - 1)",
+                     display_units(r.display).length.report_name));
     line("");
     line(fmt::format("  {:<46} {:>6} {:>10} {:>10} {:>10} {:>10} {:>10} {:>10} {:>5}", "PARAMETER", "UNIT", "NOMINAL", "MEAN", "SD",
                      "P5", "P50", "P95", "N"));

@@ -25,4 +25,24 @@ std::string file_safe(std::string_view s, std::size_t max_length) {
   return out;
 }
 
+namespace {
+bool ends_with(const std::string& s, std::string_view suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+}  // namespace
+
+Display display_of(const std::string& metric, const DisplayUnits& units) {
+  if (metric == "stability_C") return {1e5, "e-5"};
+  if (ends_with(metric, "_m")) {
+    const DisplayUnit& length = display_units(units).length;
+    return {1 / length.si, std::string(length.name)};
+  }
+  if (ends_with(metric, "_deg_s")) return {1, "deg/s"};
+  if (ends_with(metric, "_deg")) return {1, "deg"};
+  if (ends_with(metric, "_kn")) return {1, std::string(display_units(units).speed.name)};
+  if (ends_with(metric, "_rpm")) return {1, "rpm"};
+  if (ends_with(metric, "_s")) return {1, "s"};
+  return {1, ""};
+}
+
 }  // namespace shipman::study_text

@@ -5,8 +5,10 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
+#include "shipman/core/units.hpp"
 #include "shipman/model/coefficients.hpp"
 
 namespace shipman {
@@ -83,6 +85,47 @@ enum class InitialCondition {
 struct DisplayUnits {
   bool imperial = false;  ///< feet, pounds, knots; otherwise metres, newtons, knots
 };
+
+/// One unit things are shown in: how much SI one of it is, and its names.
+struct DisplayUnit {
+  double si = 1;               ///< SI per displayed unit (0.3048 m for ft)
+  std::string_view name;       ///< as the HTML report, plots and study tables write it ("ft", "kN")
+  std::string_view report_name;  ///< as the 1965-style text report prints it ("FT", "KN")
+};
+
+/// The units of every quantity shown, for one choice of DisplayUnits: the one table the
+/// text and HTML reports and the study summaries read (the plots: src/report/plots.cpp).
+struct DisplayUnitSet {
+  bool imperial = false;
+  DisplayUnit length;        ///< ft or m
+  DisplayUnit speed;         ///< knots in either
+  DisplayUnit force;         ///< lbf or kN
+  DisplayUnit torque;        ///< lbf ft or kN m
+  DisplayUnit power;         ///< hp or kW
+  DisplayUnit displacement;  ///< long tons or tonnes
+};
+
+inline constexpr DisplayUnitSet kImperialDisplay{
+    true,
+    {units::kFoot, "ft", "FT"},
+    {units::kKnot, "kn", "KNOTS"},
+    {units::kPoundForce, "lbf", "LB"},
+    {units::kPoundForce * units::kFoot, "lbf·ft", "LB*FT"},
+    {units::kHorsepower, "hp", "HP"},
+    {units::kLongTon, "long tons", "TONS"},
+};
+inline constexpr DisplayUnitSet kSiDisplay{
+    false,
+    {1.0, "m", "M"},
+    {units::kKnot, "kn", "KNOTS"},
+    {1e3, "kN", "KN"},
+    {1e3, "kN·m", "KN*M"},
+    {1e3, "kW", "KW"},
+    {1000.0, "t", "T"},
+};
+
+/// The units `d` shows things in.
+constexpr const DisplayUnitSet& display_units(DisplayUnits d) { return d.imperial ? kImperialDisplay : kSiDisplay; }
 
 /// Everything about the ship and its model.
 struct ShipData {
