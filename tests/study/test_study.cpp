@@ -10,6 +10,7 @@
 #include "shipman/core/errors.hpp"
 #include "shipman/core/units.hpp"
 #include "shipman/study/results.hpp"
+#include "shipman/model/validate.hpp"
 #include "shipman/study/study.hpp"
 
 namespace shipman {
@@ -240,6 +241,17 @@ set = { steering.rate = "-2 deg/s", power_plant.law = "disel", options.step_s = 
   EXPECT_NE(m.find("test.toml:9: power_plant.law: expected one of"), std::string::npos) << m;
   EXPECT_NE(m.find("(did you mean \"diesel\"?)"), std::string::npos) << m;
   EXPECT_NE(m.find("test.toml:9: options.step_s:"), std::string::npos) << m;
+}
+
+TEST(StudyFileErrors, OptionsHaveTheBoundsOfTheCommandLine) {
+  // One set of bounds (shipman/model/validate.hpp) for options.* and --step, --rtol, --max-step.
+  const std::string m = problem_of("[options]\nstep_s = 200\nrtol = 0\nmax_step_s = \"long\"\nevents = \"first\"\n");
+  EXPECT_NE(m.find("test.toml:5: options.step_s: " + classic_step_problem(200)), std::string::npos) << m;
+  EXPECT_NE(m.find("test.toml:6: options.rtol: " + tolerance_problem(0)), std::string::npos) << m;
+  EXPECT_NE(m.find("test.toml:7: options.max_step_s: expected a largest step in seconds, 1e-6 to 1e4, found the string"),
+            std::string::npos) << m;
+  EXPECT_NE(m.find("test.toml:8: options.events: expected one of \"interpolated\" \"first_step_reached\""), std::string::npos)
+      << m;
 }
 
 TEST(StudyFileErrors, EmptyGridNegativeCountUnknownDistribution) {
