@@ -4,26 +4,18 @@
 // check_keys, get_string/get_number (plain lookups) and Section (a table whose every key
 // is typed, remembered and checked for misspellings). Private to the library.
 
-#include <algorithm>
-#include <cmath>
-#include <fmt/format.h>
 #include <map>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <string_view>
 #include <toml++/toml.h>
 #include <vector>
 
-#include "io/toml_text.hpp"
 #include "shipman/core/errors.hpp"
 #include "shipman/core/units.hpp"
 
 namespace shipman::toml_reader {
 
-using toml_text::line_of;
-using toml_text::suggestion;
-using toml_text::type_name;
 using units::Dimension;
 
 /// Collects the problems and warnings of one file, each with its line and key, and where
@@ -72,160 +64,38 @@ std::optional<double> get_number(Problems& P, const toml::table& t, const std::s
 /// reports every other key as unknown (with the nearest known key).
 class Section {
  public:
-  Section(Problems& d, const toml::table* table, std::string name, int line)
-      : d_(d), table_(table), name_(std::move(name)), line_(line) {
-    if (table_ && !name_.empty()) d_.key_lines[name_] = line_;
-  }
+  /// `table` may be null (the table is absent); `name` is its dotted key ("" for the top).
+  Section(Problems& d, const toml::table* table, std::string name, int line);
 
   bool present() const { return table_ != nullptr; }
   int line() const { return line_; }
   /// The line of key `k` when it is in the file, else the section's line.
-  int key_line(std::string_view k) const {
-    const auto it = d_.key_lines.find(key(k));
-    return it == d_.key_lines.end() ? line_ : it->second;
-  }
+  int key_line(std::string_view k) const;
   std::string key(std::string_view k) const { return name_.empty() ? std::string(k) : name_ + "." + std::string(k); }
 
-  const toml::node* node(std::string_view k, bool required, std::string_view expected) {
-    known_.emplace_back(k);
-    const toml::node* n = table_ ? table_->get(k) : nullptr;
-    if (n) d_.key_lines[key(k)] = line_of(*n);
-    if (!n && required)
-      d_.add(line_, key(k), fmt::format("missing; expected {}", expected));
-    return n;
-  }
+  /// The node of key `k` (remembered as known, its line recorded); a missing required
+  /// key is reported with what was `expected`.
+  const toml::node* node(std::string_view k, bool required, std::string_view expected);
 
-  std::optional<double> number(std::string_view k, bool required, std::string_view expected = "a number") {
-    const toml::node* n = node(k, required, expected);
-    if (!n) return std::nullopt;
-    if (!n->is_number()) {
-      d_.add(line_of(*n), key(k), fmt::format("expected {}, found {}", expected, type_name(*n)));
-      return std::nullopt;
-    }
-    const double v = n->value<double>().value();
-    if (!std::isfinite(v)) {
-      d_.add(line_of(*n), key(k), fmt::format("expected a finite number, found {}", v));
-      return std::nullopt;
-    }
-    return v;
-  }
-
-  std::optional<std::string> string(std::string_view k, bool required, std::string_view expected = "a string") {
-    const toml::node* n = node(k, required, expected);
-    if (!n) return std::nullopt;
-    if (!n->is_string()) {
-      d_.add(line_of(*n), key(k), fmt::format("expected {}, found {}", expected, type_name(*n)));
-      return std::nullopt;
-    }
-    return n->value<std::string>();
-  }
-
-  std::optional<bool> boolean(std::string_view k, bool required) {
-    const toml::node* n = node(k, required, "true or false");
-    if (!n) return std::nullopt;
-    if (!n->is_boolean()) {
-      d_.add(line_of(*n), key(k), fmt::format("expected true or false, found {}", type_name(*n)));
-      return std::nullopt;
-    }
-    return n->value<bool>();
-  }
+  /// A finite number.
+  std::optional<double> number(std::string_view k, bool required, std::string_view expected = "a number");
+  std::optional<std::string> string(std::string_view k, bool required, std::string_view expected = "a string");
+  std::optional<bool> boolean(std::string_view k, bool required);
 
   /// One of `choices`.
-  std::optional<std::string> choice(std::string_view k, bool required, const std::vector<std::string>& choices) {
-    std::string expected = "one of";
-    for (const auto& c : choices) expected += " \"" + c + "\"";
-    const auto s = string(k, required, expected);
-    if (!s) return std::nullopt;
-    if (std::find(choices.begin(), choices.end(), *s) == choices.end()) {
-      d_.add(line_of(*table_->get(k)), key(k),
-               fmt::format("expected {}, found \"{}\"{}", expected, *s, suggestion(*s, choices)));
-      return std::nullopt;
-    }
-    return s;
-  }
+  std::optional<std::string> choice(std::string_view k, bool required, const std::vector<std::string>& choices);
 
   /// A quantity written as "VALUE UNIT", e.g. "528.0 ft"; returned in SI.
-  std::optional<double> quantity(std::string_view k, Dimension dim, bool required) {
-    const std::string expected =
-        fmt::format("{} {} written as \"VALUE UNIT\" with UNIT one of {}",
-                    units::dimension_name(dim)[0] == 'a' ? "an" : "a", units::dimension_name(dim),
-                    units::known_units(dim));
-    const toml::node* n = node(k, required, expected);
-    if (!n) return std::nullopt;
-    if (!n->is_string()) {
-      d_.add(line_of(*n), key(k),
-               fmt::format("expected {}, found {}{}", expected, type_name(*n),
-                           n->is_number() ? " (the unit is missing)" : ""));
-      return std::nullopt;
-    }
-    const std::string text = *n->value<std::string>();
-    raw_[std::string(k)] = text;
-    d_.written[key(k)] = text;
-    std::istringstream in(text);
-    double value = 0;
-    std::string unit, rest;
-    if (!(in >> value)) {
-      d_.add(line_of(*n), key(k), fmt::format("expected {}, found \"{}\" (no number)", expected, text));
-      return std::nullopt;
-    }
-    in >> unit >> rest;
-    if (!std::isfinite(value)) {
-      d_.add(line_of(*n), key(k), fmt::format("expected a finite value, found \"{}\"", text));
-      return std::nullopt;
-    }
-    if (unit.empty() || !rest.empty()) {
-      d_.add(line_of(*n), key(k),
-               fmt::format("expected {}, found \"{}\"{}", expected, text, unit.empty() ? " (the unit is missing)" : ""));
-      return std::nullopt;
-    }
-    const auto factor = units::to_si(dim, unit);
-    if (!factor) {
-      d_.add(line_of(*n), key(k),
-               fmt::format("unknown {} unit \"{}\"; expected one of {}", units::dimension_name(dim), unit,
-                           units::known_units(dim)));
-      return std::nullopt;
-    }
-    return value * *factor;
-  }
+  std::optional<double> quantity(std::string_view k, Dimension dim, bool required);
 
   /// An array of finite numbers.
-  std::optional<std::vector<double>> numbers(std::string_view k, bool required) {
-    const toml::node* n = node(k, required, "an array of numbers");
-    if (!n) return std::nullopt;
-    const toml::array* a = n->as_array();
-    if (!a) {
-      d_.add(line_of(*n), key(k), fmt::format("expected an array of numbers, found {}", type_name(*n)));
-      return std::nullopt;
-    }
-    std::vector<double> out;
-    bool good = true;
-    for (std::size_t i = 0; i < a->size(); ++i) {
-      const toml::node& e = *a->get(i);
-      const auto v = e.value<double>();
-      if (!e.is_number() || !v || !std::isfinite(*v)) {
-        d_.add(line_of(e), fmt::format("{}[{}]", key(k), i),
-                 fmt::format("expected a finite number, found {}", type_name(e)));
-        good = false;
-        continue;
-      }
-      out.push_back(*v);
-    }
-    if (!good) return std::nullopt;
-    return out;
-  }
+  std::optional<std::vector<double>> numbers(std::string_view k, bool required);
 
   /// Reports the keys of the table that nobody asked for.
-  void finish() {
-    if (table_) check_keys(d_, *table_, name_, known_);
-  }
+  void finish();
 
   /// Marks `k` as known without reading it (read elsewhere).
   void allow(std::string_view k) { known_.emplace_back(k); }
-  /// The text of a quantity as written in the file ("-528.0 ft"), for messages.
-  std::string raw(std::string_view k) const {
-    auto it = raw_.find(std::string(k));
-    return it == raw_.end() ? std::string() : it->second;
-  }
 
  private:
   Problems& d_;
@@ -233,24 +103,10 @@ class Section {
   std::string name_;
   int line_;
   std::vector<std::string> known_;
-  std::map<std::string, std::string> raw_;
 };
 
 /// The table `name` of `root` as a Section of `parent` (which then knows the key);
 /// a missing required table is reported.
-inline Section section(Problems& d, Section& parent, const toml::table& root, std::string_view name,
-                bool required) {
-  parent.allow(name);
-  const toml::node* n = root.get(name);
-  if (!n) {
-    if (required) d.add(0, std::string(name), "missing section [" + std::string(name) + "]");
-    return Section(d, nullptr, std::string(name), 0);
-  }
-  if (!n->is_table()) {
-    d.add(line_of(*n), std::string(name), fmt::format("expected a table [{}], found {}", name, type_name(*n)));
-    return Section(d, nullptr, std::string(name), line_of(*n));
-  }
-  return Section(d, n->as_table(), std::string(name), line_of(*n));
-}
+Section section(Problems& d, Section& parent, const toml::table& root, std::string_view name, bool required);
 
 }  // namespace shipman::toml_reader
