@@ -22,31 +22,20 @@ void check_keys(Problems& P, const toml::table& table, const std::string& prefix
   }
 }
 
+// The plain lookups are a Section's reading of one key (the same messages).
+
 std::optional<std::string> get_string(Problems& P, const toml::table& t, const std::string& prefix,
                                       std::string_view key, bool required, int table_line) {
-  const toml::node* n = t.get(key);
-  const std::string full = prefix + "." + std::string(key);
-  if (!n) {
-    if (required) P.add(table_line, full, "missing; expected a string");
-    return std::nullopt;
-  }
-  if (!n->is_string()) {
-    P.add(line_of(*n), full, fmt::format("expected a string, found {}", type_name(*n)));
-    return std::nullopt;
-  }
-  return n->value<std::string>();
+  return Section(P, &t, prefix, table_line).string(key, required);
 }
 
 std::optional<double> get_number(Problems& P, const toml::table& t, const std::string& prefix,
                                  std::string_view key, bool required, int table_line) {
-  const toml::node* n = t.get(key);
-  const std::string full = prefix + "." + std::string(key);
-  if (!n) {
-    if (required) P.add(table_line, full, "missing; expected a number");
-    return std::nullopt;
-  }
+  Section s(P, &t, prefix, table_line);
+  const toml::node* n = s.node(key, required, "a number");
+  if (!n) return std::nullopt;
   if (!n->is_number() || !std::isfinite(n->value<double>().value_or(NAN))) {
-    P.add(line_of(*n), full, fmt::format("expected a finite number, found {}", type_name(*n)));
+    P.add(line_of(*n), s.key(key), fmt::format("expected a finite number, found {}", type_name(*n)));
     return std::nullopt;
   }
   return n->value<double>();
