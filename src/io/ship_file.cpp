@@ -126,8 +126,8 @@ void read_ship(Reader& r) {
   ShipData& ship = r.out.ship;
   ship.title = s.string("title", true).value_or("");
   ship.identification = s.string("identification", false).value_or("");
-  const auto units = s.choice("report_units", false, {"imperial", "si"});
-  ship.display.imperial = units.value_or("si") == "imperial";
+  if (const auto units = s.choice("report_units", false, names_of<DisplayUnits>()))
+    ship.display = *parse_name<DisplayUnits>(*units);
   s.finish();
 }
 

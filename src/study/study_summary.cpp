@@ -12,6 +12,7 @@
 #include "shipman/core/atomic_file.hpp"
 #include "shipman/core/errors.hpp"
 #include "shipman/core/units.hpp"
+#include "shipman/io/names.hpp"
 #include "shipman/study/results.hpp"
 #include "study_text.hpp"
 
@@ -346,7 +347,7 @@ nlohmann::ordered_json study_json(const StudyResults& r) {
   j["ship_title"] = r.ship_title;
   j["kind"] = r.kind;
   j["fingerprint"] = r.fingerprint;
-  j["report_units"] = r.display.imperial ? "imperial" : "si";
+  j["report_units"] = name_of(r.display);
   j["length_m"] = r.length;
   j["approach_speed_m_s"] = r.approach_speed;
   j["seed"] = r.seed ? nlohmann::ordered_json(*r.seed) : nlohmann::ordered_json();
@@ -398,7 +399,7 @@ StudyResults study_results_from_json(const nlohmann::ordered_json& j, const std:
     r.ship_title = j.at("ship_title").get<std::string>();
     r.kind = j.at("kind").get<std::string>();
     r.fingerprint = j.at("fingerprint").get<std::string>();
-    r.display.imperial = j.at("report_units").get<std::string>() == "imperial";
+    r.display = parse_name<DisplayUnits>(j.at("report_units").get<std::string>()).value_or(DisplayUnits{});
     r.length = j.at("length_m").get<double>();
     r.approach_speed = j.at("approach_speed_m_s").get<double>();
     if (!j.at("seed").is_null()) r.seed = j.at("seed").get<std::uint64_t>();

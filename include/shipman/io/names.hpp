@@ -67,6 +67,13 @@ struct EnumNames<EventLocation> {
       {{EventLocation::Interpolated, "interpolated"}, {EventLocation::FirstSample, "first_step_reached"}}};
 };
 
+/// The ship file's report_units.
+template <>
+struct EnumNames<DisplayUnits> {
+  static constexpr std::array<EnumName<DisplayUnits>, 2> table{
+      {{DisplayUnits{true}, "imperial"}, {DisplayUnits{false}, "si"}}};
+};
+
 /// The name of `value` ("" for a value not in the table: a bug).
 template <class E>
 constexpr std::string_view name_of(E value) {

@@ -84,6 +84,7 @@ enum class InitialCondition {
 /// Units in which the report prints (those of the ship file).
 struct DisplayUnits {
   bool imperial = false;  ///< feet, pounds, knots; otherwise metres, newtons, knots
+  friend constexpr bool operator==(DisplayUnits, DisplayUnits) = default;
 };
 
 /// One unit things are shown in: how much SI one of it is, and its names.
