@@ -61,6 +61,7 @@ set(SHIPMAN_ENGINE_SOURCES
   src/core/large_blocks.cpp
   src/model/coefficients.cpp
   src/model/abkowitz.cpp
+  src/model/validate.cpp
   src/propulsion/open_water.cpp
   src/propulsion/xfit.cpp
   src/integrate/dopri5.cpp
@@ -72,6 +73,7 @@ set(SHIPMAN_ENGINE_SOURCES
   src/io/ship_file.cpp
   src/io/results_json.cpp
   src/io/toml_text.cpp
+  src/io/toml_reader.cpp
   src/io/history_csv.cpp
   src/report/text_report.cpp
   src/prediction.cpp
@@ -79,6 +81,11 @@ set(SHIPMAN_ENGINE_SOURCES
   src/imo_runs.cpp
   src/analysis/imo.cpp
   src/study/study_file.cpp
+  src/study/study_random.cpp
+  src/study/toml_path.cpp
+  src/study/study_options.cpp
+  src/study/study_cases.cpp
+  src/study/monte_carlo.cpp
   src/study/study_run.cpp
   src/study/metrics.cpp
   src/study/study_summary.cpp

@@ -7,10 +7,6 @@
 
 namespace shipman::figure_parts {
 
-LengthUnit length_unit(const PlotSettings& s) {
-  return s.units.imperial ? LengthUnit{units::kFoot, "ft"} : LengthUnit{1.0, "m"};
-}
-
 bool usable(const Trajectory& t) { return t.size() >= 2; }
 
 std::string angle_text(double radians) {

@@ -18,13 +18,6 @@ inline constexpr const char* kSquare = "■";
 inline constexpr const char* kDiamond = "◆";
 inline constexpr const char* kRing = "○";
 
-/// Display units of lengths.
-struct LengthUnit {
-  double si;         // metres per display unit
-  const char* name;  // "ft" or "m"
-};
-LengthUnit length_unit(const PlotSettings& s);
-
 /// A trajectory with something to draw (two samples or more).
 bool usable(const Trajectory& t);
 

@@ -70,7 +70,7 @@ double auto_outline_interval(double duration) {
 Figure turning_circle_figure(const std::vector<TurningSeries>& series, const PlotSettings& settings) {
   if (series.empty()) throw std::invalid_argument("turning_circle_figure: no series");
   if (!(settings.length > 0)) throw std::invalid_argument("turning_circle_figure: PlotSettings::length must be > 0");
-  const LengthUnit lu = length_unit(settings);
+  const DisplayUnit& lu = display_units(settings.units).length;
   const double L = settings.length;
   const double B = settings.beam.value_or(L / 7);
   Figure f;

@@ -12,6 +12,7 @@
 #include "shipman/core/atomic_file.hpp"
 #include "shipman/core/errors.hpp"
 #include "shipman/core/units.hpp"
+#include "shipman/io/names.hpp"
 #include "shipman/study/results.hpp"
 #include "study_text.hpp"
 
@@ -61,22 +62,8 @@ bool ends_with(const std::string& s, std::string_view suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-/// Display conversion of a metric for the text report: lengths in ft when the ship's
-/// report units are imperial; C in 1e-5 as the report prints it.
-struct Display {
-  double factor = 1;
-  std::string unit;
-};
-Display display_of(const std::string& metric, const DisplayUnits& units) {
-  if (metric == "stability_C") return {1e5, "e-5"};
-  if (ends_with(metric, "_m")) return units.imperial ? Display{1 / units::kFoot, "ft"} : Display{1, "m"};
-  if (ends_with(metric, "_deg_s")) return {1, "deg/s"};
-  if (ends_with(metric, "_deg")) return {1, "deg"};
-  if (ends_with(metric, "_kn")) return {1, "kn"};
-  if (ends_with(metric, "_rpm")) return {1, "rpm"};
-  if (ends_with(metric, "_s")) return {1, "s"};
-  return {1, ""};
-}
+using study_text::Display;
+using study_text::display_of;
 
 std::string fixed(double v, int width) {
   // Enough digits for the magnitude, never more than 5 significant ones.
@@ -262,7 +249,7 @@ std::string study_report(const StudyResults& r) {
   }
   if (per_case && !keys.empty()) {
     line(fmt::format("KEY PARAMETERS PER CASE (LENGTHS IN {}, SPEEDS IN KN, ANGLES IN DEG, TIMES IN S, RATES IN DEG/S; C IN 1E-5)",
-                     r.display.imperial ? "FT" : "M"));
+                     display_units(r.display).length.report_name));
     line("");
     for (const auto& [metric, head] : keys) line(fmt::format("  {:<8} {}", head, metric));
     line("");
@@ -305,7 +292,8 @@ std::string study_report(const StudyResults& r) {
   const auto stats = study_statistics(r);
   if (!stats.empty()) {
     line(fmt::format("MONTE-CARLO STATISTICS OVER THE SAMPLES THAT MEASURED EACH PARAMETER (N); NOMINAL = EVERY INPUT AT ITS MEAN"));
-    line(fmt::format("(LENGTHS IN {}; PERCENTILES LINEAR BETWEEN ORDER STATISTICS; SD WITH N - 1)", r.display.imperial ? "FT" : "M"));
+    line(fmt::format("(LENGTHS IN {}; PERCENTILES LINEAR BETWEEN ORDER STATISTICS; SD WITH N - 1)",
+                     display_units(r.display).length.report_name));
     line("");
     line(fmt::format("  {:<46} {:>6} {:>10} {:>10} {:>10} {:>10} {:>10} {:>10} {:>5}", "PARAMETER", "UNIT", "NOMINAL", "MEAN", "SD",
                      "P5", "P50", "P95", "N"));
@@ -359,7 +347,7 @@ nlohmann::ordered_json study_json(const StudyResults& r) {
   j["ship_title"] = r.ship_title;
   j["kind"] = r.kind;
   j["fingerprint"] = r.fingerprint;
-  j["report_units"] = r.display.imperial ? "imperial" : "si";
+  j["report_units"] = name_of(r.display);
   j["length_m"] = r.length;
   j["approach_speed_m_s"] = r.approach_speed;
   j["seed"] = r.seed ? nlohmann::ordered_json(*r.seed) : nlohmann::ordered_json();
@@ -411,7 +399,7 @@ StudyResults study_results_from_json(const nlohmann::ordered_json& j, const std:
     r.ship_title = j.at("ship_title").get<std::string>();
     r.kind = j.at("kind").get<std::string>();
     r.fingerprint = j.at("fingerprint").get<std::string>();
-    r.display.imperial = j.at("report_units").get<std::string>() == "imperial";
+    r.display = parse_name<DisplayUnits>(j.at("report_units").get<std::string>()).value_or(DisplayUnits{});
     r.length = j.at("length_m").get<double>();
     r.approach_speed = j.at("approach_speed_m_s").get<double>();
     if (!j.at("seed").is_null()) r.seed = j.at("seed").get<std::uint64_t>();
