@@ -44,7 +44,7 @@ add_library(shipman
   src/core/units.cpp
   src/core/state.cpp
   src/core/atomic_file.cpp
-  src/core/large_blocks.cpp
+  src/core/heap_tuning.cpp
   src/model/coefficients.cpp
   src/model/abkowitz.cpp
   src/propulsion/open_water.cpp

@@ -13,7 +13,7 @@
 
 #include "shipman/core/atomic_file.hpp"
 #include "shipman/core/errors.hpp"
-#include "shipman/core/large_blocks.hpp"
+#include "shipman/core/heap_tuning.hpp"
 #include "shipman/core/units.hpp"
 #include "shipman/io/history_csv.hpp"
 #include "shipman/io/results_json.hpp"

@@ -1,24 +1,19 @@
-// Output files (core/atomic_file.hpp), the history CSV's pieces (io/history_csv.hpp) and
-// the large-block allocator (core/large_blocks.hpp).
+// Output files (core/atomic_file.hpp) and the history CSV's pieces (io/history_csv.hpp).
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "../support/temp_dir.hpp"
 #include "shipman/core/atomic_file.hpp"
 #include "shipman/core/errors.hpp"
-#include "shipman/core/large_blocks.hpp"
 #include "shipman/io/history_csv.hpp"
 
 namespace fs = std::filesystem;
@@ -171,52 +166,4 @@ TEST(HistoryCsv, ThePiecesMakeTheWholeText) {
     EXPECT_EQ(static_cast<std::size_t>(std::count(whole.begin(), whole.end(), '\n')), rows + 1) << "header + rows";
   }
   EXPECT_EQ(history_csv(sample_trajectory(1)).substr(0, 6), "t [s],");
-}
-
-TEST(LargeBlocks, PooledBlocksAreReusedAndHoldTheirContents) {
-  constexpr std::size_t kBytes = 100 * 1024;  // the 128 KiB class
-  auto* a = static_cast<unsigned char*>(allocate_large_block(kBytes));
-  std::memset(a, 0xA5, kBytes);
-  auto* b = static_cast<unsigned char*>(allocate_large_block(kBytes));
-  EXPECT_NE(a, b);
-  EXPECT_TRUE(a + kBytes <= b || b + kBytes <= a) << "blocks do not overlap";
-  std::memset(b, 0x5A, kBytes);
-  EXPECT_EQ(a[0], 0xA5);
-  EXPECT_EQ(a[kBytes - 1], 0xA5);
-  free_large_block(a, kBytes);
-  void* c = allocate_large_block(120 * 1024);  // same class: the freed block comes back
-#if !defined(__SANITIZE_ADDRESS__)  // under AddressSanitizer every block is operator new's
-  EXPECT_EQ(c, a);
-#endif
-  free_large_block(c, 120 * 1024);
-  free_large_block(b, kBytes);
-  // Small and very large blocks, and a vector growing through every class.
-  void* small = allocate_large_block(100);
-  free_large_block(small, 100);
-  auto* huge = static_cast<unsigned char*>(allocate_large_block(5 << 20));
-#if !defined(__SANITIZE_ADDRESS__)
-  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(huge) % (2 << 20), 0u) << "2 MiB-aligned";
-#endif
-  huge[(5 << 20) - 1] = 1;
-  free_large_block(huge, 5 << 20);
-  std::vector<double, LargeBlockAllocator<double>> v;
-  for (int i = 0; i < 400000; ++i) v.push_back(i);
-  double sum = 0;
-  for (double x : v) sum += x;
-  EXPECT_EQ(sum, 399999.0 * 400000.0 / 2);
-}
-
-TEST(LargeBlocks, ThreadsShareThePool) {
-  auto churn = [](int seed) {
-    for (int i = 0; i < 200; ++i) {
-      const std::size_t bytes = (std::size_t{64} << (static_cast<std::size_t>(i + seed) % 5)) * 1024;
-      auto* p = static_cast<unsigned char*>(allocate_large_block(bytes));
-      std::memset(p, seed, bytes);
-      for (std::size_t k = 0; k < bytes; k += 4096) ASSERT_EQ(p[k], seed);
-      free_large_block(p, bytes);
-    }
-  };
-  std::thread t1(churn, 1), t2(churn, 2);
-  t1.join();
-  t2.join();
 }

@@ -7,8 +7,6 @@
 #include <cstddef>
 #include <vector>
 
-#include "shipman/core/large_blocks.hpp"
-
 namespace shipman {
 
 /// Indices of the state vector x = (u, v, r, psi, x0, y0) used by the integrators.
@@ -54,7 +52,7 @@ struct Sample {
 class Trajectory {
  public:
   void push(const Sample& s) { samples_.push_back(s); }
-  using Samples = std::vector<Sample, LargeBlockAllocator<Sample>>;
+  using Samples = std::vector<Sample>;
   const Samples& samples() const { return samples_; }
   bool empty() const { return samples_.empty(); }
   std::size_t size() const { return samples_.size(); }
