@@ -135,8 +135,8 @@ void BM_SpiralHistoryCsv(benchmark::State& state) {
 }
 BENCHMARK(BM_SpiralHistoryCsv)->Unit(benchmark::kMillisecond);
 
-/// Writing spiral.csv as the CLI does: rendered in pieces on N threads into a temporary
-/// file, then renamed (OutputFiles).
+/// Writing spiral.csv as the CLI does: rendered in pieces into a temporary file, then
+/// renamed (OutputFiles).
 void BM_WriteSpiralCsv(benchmark::State& state) {
   const Trajectory& history = classic_spiral_history();
   std::string dir = (std::filesystem::temp_directory_path() / "shipman-bench-XXXXXX").string();
@@ -148,12 +148,12 @@ void BM_WriteSpiralCsv(benchmark::State& state) {
       {std::filesystem::path(dir) / "spiral.csv", history_csv_pieces(history)}};
   for (auto _ : state) {
     OutputFiles out;
-    out.add(files, static_cast<unsigned>(state.range(0)));
+    out.add(files);
     out.commit();
   }
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(history.size()));
   std::filesystem::remove_all(dir);
 }
-BENCHMARK(BM_WriteSpiralCsv)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_WriteSpiralCsv)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

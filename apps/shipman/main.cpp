@@ -9,7 +9,6 @@
 #include <fmt/format.h>
 #include <iostream>
 #include <sstream>
-#include <thread>
 
 #include "shipman/core/atomic_file.hpp"
 #include "shipman/core/errors.hpp"
@@ -227,8 +226,8 @@ int run_predict(const PredictArgs& a) {
     std::error_code ec;
     fs::create_directories(dir, ec);
     if (ec) throw OutputError(fmt::format("cannot create output directory {}: {}", dir.string(), ec.message()));
-    // The text outputs are one OutputFiles set: rendered in pieces on up to 4 threads,
-    // written to temporary files, and renamed over the previous ones once all are written.
+    // The text outputs are one OutputFiles set: rendered in pieces, written to temporary
+    // files, and renamed over the previous ones once all are written.
     std::vector<std::pair<fs::path, PiecewiseContent>> files;
     auto add = [&](std::string name, PiecewiseContent content) {
       // Two maneuvers with the same name (the same zig-zag twice) get _2, _3, ...
@@ -259,7 +258,7 @@ int run_predict(const PredictArgs& a) {
       // the previous outputs or this run's, never a mix.
       const DeferredSignals defer;
       OutputFiles outputs;
-      outputs.add(files, std::clamp(std::thread::hardware_concurrency(), 1u, 4u));
+      outputs.add(files);
       outputs.commit();
       // The plots and report.html come after the text outputs: a plotting failure (a
       // PLplot driver missing, say) leaves those written and complete (docs/plots.md).

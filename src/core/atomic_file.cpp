@@ -1,17 +1,11 @@
 #include "shipman/core/atomic_file.hpp"
 
-#include <algorithm>
 #include <cerrno>
-#include <condition_variable>
 #include <cstdio>
 #include <cstring>
-#include <exception>
 #include <fcntl.h>
-#include <mutex>
 #include <string>
 #include <sys/stat.h>
-#include <system_error>
-#include <thread>
 #include <unistd.h>
 
 #include "shipman/core/errors.hpp"
@@ -81,103 +75,21 @@ void OutputFiles::add(const std::filesystem::path& path, std::string_view conten
   }
 }
 
-void OutputFiles::add(const std::vector<std::pair<std::filesystem::path, PiecewiseContent>>& files,
-                      unsigned threads) {
+void OutputFiles::add(const std::vector<std::pair<std::filesystem::path, PiecewiseContent>>& files) {
   try {
-    write_pieces(files, threads);
+    std::string text;
+    text.reserve(std::size_t{256} << 10);  // a history CSV's piece of 1024 rows is about 170 KB
+    for (const auto& [path, content] : files) {
+      const Pending& file = create(path);
+      for (std::size_t k = 0; k < content.pieces; ++k) {
+        text.clear();
+        content.render(k, text);
+        if (!write_all(file.fd, text.data(), text.size())) fail(file, "write", errno);
+      }
+    }
   } catch (...) {
     discard();
     throw;
-  }
-}
-
-void OutputFiles::write_pieces(const std::vector<std::pair<std::filesystem::path, PiecewiseContent>>& files,
-                               unsigned threads) {
-  const std::size_t first = files_.size();
-  struct Job {
-    std::size_t file, piece;
-  };
-  std::vector<Job> jobs;
-  for (std::size_t f = 0; f < files.size(); ++f) {
-    create(files[f].first);
-    for (std::size_t k = 0; k < files[f].second.pieces; ++k) jobs.push_back({f, k});
-  }
-
-  // Workers render job j into slot j % slots.size() once the writer (this thread) has
-  // written job j - slots.size(); the writer takes the slots in order.
-  struct Slot {
-    std::string text;
-    bool ready = false;
-    std::exception_ptr exception;
-  };
-  const std::size_t workers = std::min<std::size_t>(threads, jobs.size());
-  std::vector<Slot> slots(std::max<std::size_t>(2 * workers, 1));
-  for (Slot& s : slots) s.text.reserve(std::size_t{256} << 10);  // here, from this thread's heap
-  std::mutex mutex;
-  std::condition_variable changed;
-  std::size_t next = 0, written = 0;
-  bool stop = false;
-  auto render = [&](std::size_t j, Slot& slot) {
-    slot.text.clear();
-    try {
-      files[jobs[j].file].second.render(jobs[j].piece, slot.text);
-    } catch (...) {
-      slot.exception = std::current_exception();
-    }
-  };
-  auto work = [&] {
-    std::unique_lock lock(mutex);
-    for (;;) {
-      const std::size_t j = next++;
-      if (j >= jobs.size()) return;
-      changed.wait(lock, [&] { return stop || j < written + slots.size(); });
-      if (stop) return;
-      Slot& slot = slots[j % slots.size()];
-      lock.unlock();
-      render(j, slot);
-      lock.lock();
-      slot.ready = true;
-      changed.notify_all();
-    }
-  };
-
-  std::vector<std::jthread> pool;  // they inherit this thread's signal mask
-  pool.reserve(workers);
-  // Declared after the pool, so destroyed before it joins: however this function is left,
-  // the workers are told to stop, and none waits for ever.
-  struct StopWorkers {
-    std::mutex& mutex;
-    std::condition_variable& changed;
-    bool& stop;
-    ~StopWorkers() {
-      const std::lock_guard lock(mutex);
-      stop = true;
-      changed.notify_all();
-    }
-  } stop_workers{mutex, changed, stop};
-  try {
-    for (std::size_t t = 0; t < workers; ++t) pool.emplace_back(work);
-  } catch (const std::system_error&) {
-    // Fewer threads than asked for (a thread limit): those started do the work, or, with
-    // none, this thread renders each piece before writing it.
-  }
-
-  std::unique_lock lock(mutex);
-  for (std::size_t j = 0; j < jobs.size(); ++j) {
-    Slot& slot = slots[j % slots.size()];
-    if (pool.empty()) {
-      render(j, slot);
-      slot.ready = true;
-    }
-    changed.wait(lock, [&] { return slot.ready; });
-    lock.unlock();
-    if (slot.exception) std::rethrow_exception(slot.exception);
-    Pending& file = files_[first + jobs[j].file];
-    if (!write_all(file.fd, slot.text.data(), slot.text.size())) fail(file, "write", errno);
-    lock.lock();
-    slot.ready = false;
-    ++written;
-    changed.notify_all();
   }
 }
 

@@ -3,12 +3,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <sys/resource.h>
+#include <thread>
 #include <vector>
 
 #include "../support/temp_dir.hpp"
@@ -28,6 +31,9 @@ std::string read(const fs::path& p) {
   s << in.rdbuf();
   return s.str();
 }
+
+constexpr fs::perms kMode644 =
+    fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read | fs::perms::others_read;
 
 std::vector<std::string> entries(const fs::path& dir) {
   std::vector<std::string> names;
@@ -66,26 +72,44 @@ Trajectory sample_trajectory(std::size_t n) {
 
 }  // namespace
 
-TEST(OutputFiles, PiecesAreWrittenInOrderWhateverTheThreads) {
-  for (unsigned threads : {0u, 1u, 2u, 3u, 8u}) {
-    TempDir dir;
-    OutputFiles out;
-    std::vector<std::pair<fs::path, PiecewiseContent>> files{
-        {dir.path / "a.txt", numbered("a", 1)},
-        {dir.path / "b.txt", numbered("b", 257)},  // more pieces than slots, many times over
-        {dir.path / "empty.txt", numbered("e", 0)},
-        {dir.path / "c.txt", numbered("c", 3)}};
-    out.add(files, threads);
-    EXPECT_EQ(entries(dir.path).size(), 4u) << "the temporaries, before commit";
-    out.commit();
-    EXPECT_EQ(entries(dir.path), (std::vector<std::string>{"a.txt", "b.txt", "c.txt", "empty.txt"}));
-    EXPECT_EQ(read(dir.path / "a.txt"), numbered_text("a", 1)) << threads << " threads";
-    EXPECT_EQ(read(dir.path / "b.txt"), numbered_text("b", 257)) << threads << " threads";
-    EXPECT_EQ(read(dir.path / "c.txt"), numbered_text("c", 3)) << threads << " threads";
-    EXPECT_EQ(read(dir.path / "empty.txt"), "");
-    EXPECT_EQ(fs::status(dir.path / "b.txt").permissions() & fs::perms::all,
-              fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read | fs::perms::others_read);
-  }
+TEST(OutputFiles, PiecesAreWrittenInOrder) {
+  TempDir dir;
+  OutputFiles out;
+  std::vector<std::pair<fs::path, PiecewiseContent>> files{
+      {dir.path / "a.txt", numbered("a", 1)},
+      {dir.path / "b.txt", numbered("b", 257)},
+      {dir.path / "empty.txt", numbered("e", 0)},
+      {dir.path / "c.txt", numbered("c", 3)}};
+  out.add(files);
+  EXPECT_EQ(entries(dir.path).size(), 4u) << "the temporaries, before commit";
+  out.commit();
+  EXPECT_EQ(entries(dir.path), (std::vector<std::string>{"a.txt", "b.txt", "c.txt", "empty.txt"}));
+  EXPECT_EQ(read(dir.path / "a.txt"), numbered_text("a", 1));
+  EXPECT_EQ(read(dir.path / "b.txt"), numbered_text("b", 257));
+  EXPECT_EQ(read(dir.path / "c.txt"), numbered_text("c", 3));
+  EXPECT_EQ(read(dir.path / "empty.txt"), "");
+  EXPECT_EQ(fs::status(dir.path / "b.txt").permissions() & fs::perms::all, kMode644);
+}
+
+TEST(OutputFiles, EachPieceIsRenderedOnceInOrderOnTheCallingThread) {
+  TempDir dir;
+  std::vector<std::size_t> rendered;
+  const std::thread::id caller = std::this_thread::get_id();
+  PiecewiseContent recorded{50, [&](std::size_t k, std::string& text) {
+                              EXPECT_EQ(std::this_thread::get_id(), caller);
+                              EXPECT_TRUE(text.empty()) << "each piece starts from an empty buffer";
+                              rendered.push_back(k);
+                              text += std::string(10000, static_cast<char>('a' + k % 26));
+                            }};
+  OutputFiles out;
+  out.add({{dir.path / "big.txt", recorded}});
+  out.commit();
+  std::vector<std::size_t> expected(50);
+  for (std::size_t k = 0; k < expected.size(); ++k) expected[k] = k;
+  EXPECT_EQ(rendered, expected);
+  const std::string text = read(dir.path / "big.txt");
+  ASSERT_EQ(text.size(), 500000u);
+  for (std::size_t k = 0; k < 50; ++k) EXPECT_EQ(text[10000 * k + 9999], static_cast<char>('a' + k % 26)) << k;
 }
 
 TEST(OutputFiles, NothingIsReplacedBeforeCommitAndAnUncommittedSetLeavesNoTrace) {
@@ -94,7 +118,7 @@ TEST(OutputFiles, NothingIsReplacedBeforeCommitAndAnUncommittedSetLeavesNoTrace)
   {
     OutputFiles out;
     out.add(dir.path / "report.txt", "new\n");
-    out.add({{dir.path / "spiral.csv", numbered("s", 10)}}, 2);
+    out.add({{dir.path / "spiral.csv", numbered("s", 10)}});
     EXPECT_EQ(read(dir.path / "report.txt"), "previous\n");
   }  // destroyed uncommitted: a failed run
   EXPECT_EQ(entries(dir.path), std::vector<std::string>{"report.txt"});
@@ -102,25 +126,58 @@ TEST(OutputFiles, NothingIsReplacedBeforeCommitAndAnUncommittedSetLeavesNoTrace)
 }
 
 TEST(OutputFiles, ARendererThatThrowsFailsTheWholeSet) {
-  for (unsigned threads : {0u, 1u, 2u}) {
-    TempDir dir;
-    write_file_atomically(dir.path / "a.txt", "previous\n");
-    OutputFiles out;
-    PiecewiseContent failing{100, [](std::size_t k, std::string& text) {
-                               if (k == 37) throw std::runtime_error("piece 37 failed");
-                               text += "x";
-                             }};
-    std::vector<std::pair<fs::path, PiecewiseContent>> files{{dir.path / "a.txt", numbered("a", 5)},
-                                                             {dir.path / "b.txt", failing}};
-    try {
-      out.add(files, threads);
-      FAIL() << "expected the renderer's exception";
-    } catch (const std::runtime_error& e) {
-      EXPECT_STREQ(e.what(), "piece 37 failed");
-    }
-    EXPECT_EQ(entries(dir.path), std::vector<std::string>{"a.txt"}) << "no temporary left";
-    EXPECT_EQ(read(dir.path / "a.txt"), "previous\n");
+  TempDir dir;
+  write_file_atomically(dir.path / "a.txt", "previous a\n");
+  write_file_atomically(dir.path / "b.txt", "previous b\n");
+  OutputFiles out;
+  out.add(dir.path / "first.txt", "1\n");
+  PiecewiseContent failing{100, [](std::size_t k, std::string& text) {
+                             if (k == 37) throw std::runtime_error("piece 37 failed");
+                             text += "x";
+                           }};
+  std::vector<std::pair<fs::path, PiecewiseContent>> files{{dir.path / "a.txt", numbered("a", 5)},
+                                                           {dir.path / "b.txt", failing},
+                                                           {dir.path / "c.txt", numbered("c", 5)}};
+  try {
+    out.add(files);
+    FAIL() << "expected the renderer's exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "piece 37 failed");
   }
+  EXPECT_EQ(entries(dir.path), (std::vector<std::string>{"a.txt", "b.txt"})) << "no temporary left";
+  EXPECT_EQ(read(dir.path / "a.txt"), "previous a\n");
+  EXPECT_EQ(read(dir.path / "b.txt"), "previous b\n");
+  out.commit();  // the failed set was emptied: nothing to rename
+  EXPECT_EQ(entries(dir.path), (std::vector<std::string>{"a.txt", "b.txt"}));
+}
+
+TEST(OutputFiles, AWriteThatFailsIsNamedAndReplacesNothing) {
+  TempDir dir;
+  write_file_atomically(dir.path / "a.txt", "previous a\n");
+  write_file_atomically(dir.path / "big.txt", "previous big\n");
+  OutputFiles out;
+  out.add(dir.path / "a.txt", "new a\n");
+  // A file-size limit makes write() fail with EFBIG (its signal ignored), as a full disk would.
+  rlimit saved{};
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &saved), 0);
+  const auto previous_handler = std::signal(SIGXFSZ, SIG_IGN);
+  rlimit limited = saved;
+  limited.rlim_cur = 64 * 1024;
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &limited), 0);
+  std::string message;
+  try {
+    out.add({{dir.path / "big.txt", {20, [](std::size_t, std::string& text) { text += std::string(10000, 'x'); }}}});
+  } catch (const OutputError& e) {
+    message = e.what();
+  }
+  ::setrlimit(RLIMIT_FSIZE, &saved);
+  std::signal(SIGXFSZ, previous_handler);
+  EXPECT_NE(message.find("cannot write " + (dir.path / "big.txt").string() + ": write: File too large"),
+            std::string::npos)
+      << message;
+  EXPECT_EQ(entries(dir.path), (std::vector<std::string>{"a.txt", "big.txt"})) << "no temporary left";
+  EXPECT_EQ(read(dir.path / "a.txt"), "previous a\n");
+  EXPECT_EQ(read(dir.path / "big.txt"), "previous big\n");
 }
 
 TEST(OutputFiles, AFileThatCannotBeCreatedIsNamedAndTheOthersAreRemoved) {
@@ -139,11 +196,13 @@ TEST(OutputFiles, AFileThatCannotBeCreatedIsNamedAndTheOthersAreRemoved) {
   EXPECT_TRUE(entries(dir.path).empty()) << "first.txt's temporary is removed";
 }
 
-TEST(OutputFiles, ACommitThatCannotRenameSaysSo) {
+TEST(OutputFiles, ACommitThatCannotRenameSaysSoAndReplacesNothing) {
   TempDir dir;
+  write_file_atomically(dir.path / "a.txt", "previous a\n");
   fs::create_directory(dir.path / "report.txt");  // a directory where the file should go
   fs::create_directory(dir.path / "report.txt" / "inside");
   OutputFiles out;
+  out.add(dir.path / "a.txt", "new a\n");
   out.add(dir.path / "report.txt", "text\n");
   try {
     out.commit();
@@ -151,7 +210,9 @@ TEST(OutputFiles, ACommitThatCannotRenameSaysSo) {
   } catch (const OutputError& e) {
     EXPECT_NE(std::string(e.what()).find("report.txt: rename: "), std::string::npos) << e.what();
   }
-  EXPECT_EQ(entries(dir.path), std::vector<std::string>{"report.txt"}) << "no temporary left";
+  EXPECT_EQ(entries(dir.path), (std::vector<std::string>{"a.txt", "report.txt"})) << "no temporary left";
+  EXPECT_EQ(read(dir.path / "a.txt"), "previous a\n");
+  EXPECT_TRUE(fs::is_directory(dir.path / "report.txt"));
 }
 
 TEST(HistoryCsv, ThePiecesMakeTheWholeText) {

@@ -10,24 +10,25 @@
 
 namespace shipman {
 
-/// A file's content as pieces that can be rendered independently, on any thread, and are
-/// written in order: render(i, text) appends piece i (0 <= i < pieces) to `text`.
+/// A file's content as pieces, rendered and written one after another so that a large
+/// file is never whole in memory: render(i, text) appends piece i (0 <= i < pieces) to
+/// `text`.
 struct PiecewiseContent {
   std::size_t pieces = 1;
   std::function<void(std::size_t piece, std::string& text)> render;
 };
 
 /// A set of output files that replace their predecessors together. add() writes each
-/// file's content to a temporary name in the file's own directory; commit() renames them
-/// all into place, in the order added, after checking that no target is a directory (the
-/// one rename failure to expect; a directory changed under the run could still fail a
-/// later rename after earlier ones). A failed add() or commit() throws OutputError naming
-/// the path, the step and the reason (or rethrows what a renderer threw) and empties the
-/// set; a set destroyed before commit() removes its temporaries, so no file of a failed
-/// run is replaced or half-written. The files are not forced to disk (no fsync, which cost more
-/// than the whole rest of a classic run here): the replacement is atomic for a run that
-/// fails or is interrupted, while a system crash can lose what the kernel had not yet
-/// written back, as for any ordinary file. Not thread-safe: one set per writer.
+/// file's content to a temporary name in the file's own directory, on the calling thread.
+/// commit() renames them all into place, in the order added, after checking that no
+/// target is a directory (the one rename failure to expect; a directory changed under the
+/// run could still fail a later rename after earlier ones). A failed add() or commit() throws OutputError naming the path, the step and the
+/// reason (or rethrows what a renderer threw) and empties the set; a set destroyed before
+/// commit() removes its temporaries, so no file of a failed run is replaced or
+/// half-written. The files are not forced to disk (no fsync, which cost more than the
+/// whole rest of a classic run here): the replacement is atomic for a run that fails or is
+/// interrupted, while a system crash can lose what the kernel had not yet written back, as
+/// for any ordinary file. Not thread-safe: one set per writer.
 class OutputFiles {
  public:
   OutputFiles() = default;
@@ -36,10 +37,8 @@ class OutputFiles {
   OutputFiles& operator=(const OutputFiles&) = delete;
 
   void add(const std::filesystem::path& path, std::string_view content);
-  /// Renders the files' pieces on up to `threads` worker threads, a few pieces ahead of
-  /// the writing (never a whole large file in memory), and writes them from this thread;
-  /// with `threads` 0 (or no thread to be had) this thread renders them too.
-  void add(const std::vector<std::pair<std::filesystem::path, PiecewiseContent>>& files, unsigned threads);
+  /// Writes each file's pieces in order, rendering each into one buffer that is reused.
+  void add(const std::vector<std::pair<std::filesystem::path, PiecewiseContent>>& files);
   /// Renames each file over its path, in the order added.
   void commit();
 
@@ -47,10 +46,9 @@ class OutputFiles {
   struct Pending {
     std::filesystem::path path;
     std::string temporary;
-    int fd = -1;
+    int fd = -1;  // -1 once closed
   };
   Pending& create(const std::filesystem::path& path);
-  void write_pieces(const std::vector<std::pair<std::filesystem::path, PiecewiseContent>>& files, unsigned threads);
   [[noreturn]] void fail(const Pending& file, const char* what, int error);
   void discard() noexcept;
   std::vector<Pending> files_;

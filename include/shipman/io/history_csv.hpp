@@ -14,9 +14,9 @@ namespace shipman {
 /// number in its shortest round-trip form.
 std::string history_csv(const Trajectory& trajectory);
 
-/// The same text in pieces of 1024 rows (the header with the first), to be rendered in
-/// parallel and written in order (OutputFiles): a classic spiral's 34 000 rows take about
-/// 20 ms to format. `trajectory` must outlive the content.
+/// The same text in pieces of 1024 rows (the header with the first), to be rendered and
+/// written one after another (OutputFiles) without the whole text in memory: a classic
+/// spiral's 34 000 rows are 5.8 MB. `trajectory` must outlive the content.
 PiecewiseContent history_csv_pieces(const Trajectory& trajectory);
 
 }  // namespace shipman
