@@ -93,17 +93,34 @@ void OutputFiles::add(const std::vector<std::pair<std::filesystem::path, Piecewi
   }
 }
 
+std::filesystem::path OutputFiles::reserve(const std::filesystem::path& target) {
+  try {
+    Pending& file = create(target);
+    const int closed = ::close(file.fd);
+    file.fd = -1;
+    if (closed != 0) fail(file, "close", errno);
+    return file.temporary;
+  } catch (...) {
+    discard();
+    throw;
+  }
+}
+
 void OutputFiles::commit() {
   for (Pending& f : files_) {
+    if (f.fd < 0) continue;  // reserved: its writer has closed it
     const int closed = ::close(f.fd);
     f.fd = -1;
     if (closed != 0) fail(f, "close", errno);
   }
-  // A rename over a directory is the one failure to expect once every temporary is
-  // written beside its target; caught here, before any file is replaced.
+  // Checked before any file is replaced: a rename over a directory is the one failure to
+  // expect once every temporary is written beside its target, and a reserved temporary
+  // may have been removed or replaced by its writer.
   for (const Pending& f : files_) {
-    struct stat target {};
-    if (::lstat(f.path.c_str(), &target) == 0 && S_ISDIR(target.st_mode)) fail(f, "rename", EISDIR);
+    struct stat st {};
+    if (::lstat(f.path.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) fail(f, "rename", EISDIR);
+    if (::lstat(f.temporary.c_str(), &st) != 0) fail(f, "rename", errno);
+    if (!S_ISREG(st.st_mode)) fail(f, "rename", S_ISDIR(st.st_mode) ? EISDIR : EINVAL);
   }
   for (Pending& f : files_) {
     if (std::rename(f.temporary.c_str(), f.path.c_str()) != 0) fail(f, "rename", errno);

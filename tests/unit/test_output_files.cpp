@@ -115,14 +115,18 @@ TEST(OutputFiles, EachPieceIsRenderedOnceInOrderOnTheCallingThread) {
 TEST(OutputFiles, NothingIsReplacedBeforeCommitAndAnUncommittedSetLeavesNoTrace) {
   TempDir dir;
   write_file_atomically(dir.path / "report.txt", "previous\n");
+  write_file_atomically(dir.path / "plot.png", "previous plot\n");
   {
     OutputFiles out;
     out.add(dir.path / "report.txt", "new\n");
     out.add({{dir.path / "spiral.csv", numbered("s", 10)}});
+    std::ofstream(out.reserve(dir.path / "plot.png")) << "new plot\n";
     EXPECT_EQ(read(dir.path / "report.txt"), "previous\n");
+    EXPECT_EQ(read(dir.path / "plot.png"), "previous plot\n");
   }  // destroyed uncommitted: a failed run
-  EXPECT_EQ(entries(dir.path), std::vector<std::string>{"report.txt"});
+  EXPECT_EQ(entries(dir.path), (std::vector<std::string>{"plot.png", "report.txt"}));
   EXPECT_EQ(read(dir.path / "report.txt"), "previous\n");
+  EXPECT_EQ(read(dir.path / "plot.png"), "previous plot\n");
 }
 
 TEST(OutputFiles, ARendererThatThrowsFailsTheWholeSet) {
@@ -199,10 +203,12 @@ TEST(OutputFiles, AFileThatCannotBeCreatedIsNamedAndTheOthersAreRemoved) {
 TEST(OutputFiles, ACommitThatCannotRenameSaysSoAndReplacesNothing) {
   TempDir dir;
   write_file_atomically(dir.path / "a.txt", "previous a\n");
+  write_file_atomically(dir.path / "plot.png", "previous plot\n");
   fs::create_directory(dir.path / "report.txt");  // a directory where the file should go
   fs::create_directory(dir.path / "report.txt" / "inside");
   OutputFiles out;
   out.add(dir.path / "a.txt", "new a\n");
+  std::ofstream(out.reserve(dir.path / "plot.png")) << "new plot\n";
   out.add(dir.path / "report.txt", "text\n");
   try {
     out.commit();
@@ -210,9 +216,80 @@ TEST(OutputFiles, ACommitThatCannotRenameSaysSoAndReplacesNothing) {
   } catch (const OutputError& e) {
     EXPECT_NE(std::string(e.what()).find("report.txt: rename: "), std::string::npos) << e.what();
   }
-  EXPECT_EQ(entries(dir.path), (std::vector<std::string>{"a.txt", "report.txt"})) << "no temporary left";
+  EXPECT_EQ(entries(dir.path), (std::vector<std::string>{"a.txt", "plot.png", "report.txt"})) << "no temporary left";
   EXPECT_EQ(read(dir.path / "a.txt"), "previous a\n");
+  EXPECT_EQ(read(dir.path / "plot.png"), "previous plot\n");
   EXPECT_TRUE(fs::is_directory(dir.path / "report.txt"));
+}
+
+TEST(OutputFiles, AReservedFileWrittenBySomeoneElseJoinsTheSet) {
+  TempDir dir;
+  write_file_atomically(dir.path / "plot.png", "previous plot\n");
+  OutputFiles out;
+  out.add(dir.path / "report.txt", "report\n");
+  const fs::path temporary = out.reserve(dir.path / "plot.png");
+  EXPECT_EQ(temporary.parent_path(), dir.path) << "beside its target, so the rename stays in one directory";
+  EXPECT_NE(temporary.filename(), "plot.png");
+  EXPECT_TRUE(fs::is_regular_file(temporary));
+  EXPECT_EQ(read(temporary), "") << "created empty";
+  EXPECT_EQ(fs::status(temporary).permissions() & fs::perms::all, kMode644);
+  {
+    std::ofstream writer(temporary, std::ios::binary | std::ios::trunc);  // as a PLplot driver opens it
+    writer << "\x89PNG new plot\n";
+  }
+  EXPECT_EQ(read(dir.path / "plot.png"), "previous plot\n") << "nothing replaced before commit";
+  out.commit();
+  EXPECT_EQ(entries(dir.path), (std::vector<std::string>{"plot.png", "report.txt"}));
+  EXPECT_EQ(read(dir.path / "plot.png"), "\x89PNG new plot\n");
+  EXPECT_EQ(read(dir.path / "report.txt"), "report\n");
+  EXPECT_EQ(fs::status(dir.path / "plot.png").permissions() & fs::perms::all, kMode644);
+}
+
+TEST(OutputFiles, AReservedFileLeftUnwrittenReplacesItsTargetWithAnEmptyFile) {
+  TempDir dir;
+  write_file_atomically(dir.path / "plot.pdf", "previous\n");
+  OutputFiles out;
+  out.reserve(dir.path / "plot.pdf");
+  out.commit();
+  EXPECT_EQ(entries(dir.path), std::vector<std::string>{"plot.pdf"});
+  EXPECT_EQ(read(dir.path / "plot.pdf"), "");
+}
+
+TEST(OutputFiles, AReservedFileThatIsGoneAtCommitFailsTheSetBeforeAnyRename) {
+  TempDir dir;
+  write_file_atomically(dir.path / "a.txt", "previous a\n");
+  write_file_atomically(dir.path / "plot.svg", "previous plot\n");
+  OutputFiles out;
+  out.add(dir.path / "a.txt", "new a\n");
+  fs::remove(out.reserve(dir.path / "plot.svg"));  // its writer removed it, say after failing
+  try {
+    out.commit();
+    FAIL() << "expected OutputError";
+  } catch (const OutputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot write " + (dir.path / "plot.svg").string() +
+                                         ": rename: No such file or directory"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(entries(dir.path), (std::vector<std::string>{"a.txt", "plot.svg"})) << "no temporary left";
+  EXPECT_EQ(read(dir.path / "a.txt"), "previous a\n");
+  EXPECT_EQ(read(dir.path / "plot.svg"), "previous plot\n");
+}
+
+TEST(OutputFiles, AReservationThatCannotBeCreatedIsNamedAndEmptiesTheSet) {
+  TempDir dir;
+  OutputFiles out;
+  out.add(dir.path / "first.txt", "1\n");
+  const fs::path target = dir.path / "missing" / "plot.png";
+  try {
+    out.reserve(target);
+    FAIL() << "expected OutputError";
+  } catch (const OutputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot write " + target.string() + ": create: No such file or directory"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_TRUE(entries(dir.path).empty()) << "first.txt's temporary is removed";
 }
 
 TEST(HistoryCsv, ThePiecesMakeTheWholeText) {

@@ -19,10 +19,12 @@ struct PiecewiseContent {
 };
 
 /// A set of output files that replace their predecessors together. add() writes each
-/// file's content to a temporary name in the file's own directory, on the calling thread.
-/// commit() renames them all into place, in the order added, after checking that no
-/// target is a directory (the one rename failure to expect; a directory changed under the
-/// run could still fail a later rename after earlier ones). A failed add() or commit() throws OutputError naming the path, the step and the
+/// file's content to a temporary name in the file's own directory, on the calling thread;
+/// reserve() makes such a temporary for a file that someone else writes. commit() renames
+/// them all into place, in the order added, after checking that no target is a directory
+/// and that every reserved temporary is still there (the failures to expect; a directory
+/// changed under the run could still fail a later rename after earlier ones). A failed
+/// add(), reserve() or commit() throws OutputError naming the path, the step and the
 /// reason (or rethrows what a renderer threw) and empties the set; a set destroyed before
 /// commit() removes its temporaries, so no file of a failed run is replaced or
 /// half-written. The files are not forced to disk (no fsync, which cost more than the
@@ -39,6 +41,12 @@ class OutputFiles {
   void add(const std::filesystem::path& path, std::string_view content);
   /// Writes each file's pieces in order, rendering each into one buffer that is reused.
   void add(const std::vector<std::pair<std::filesystem::path, PiecewiseContent>>& files);
+  /// Creates an empty temporary file (mode 0644) beside `target` and returns its path, for
+  /// a writer that opens files by name (a PLplot driver, say) to write in its place, before
+  /// commit(). commit() renames it over `target` like the others; a failed set removes it.
+  /// The temporary's name hides it (".name.tmp-XXXXXX") and does not end in target's
+  /// extension.
+  std::filesystem::path reserve(const std::filesystem::path& target);
   /// Renames each file over its path, in the order added.
   void commit();
 
@@ -46,7 +54,7 @@ class OutputFiles {
   struct Pending {
     std::filesystem::path path;
     std::string temporary;
-    int fd = -1;  // -1 once closed
+    int fd = -1;  // -1 once closed, and for a reserved file
   };
   Pending& create(const std::filesystem::path& path);
   [[noreturn]] void fail(const Pending& file, const char* what, int error);
