@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "shipman/core/atomic_file.hpp"
+#include "shipman/core/heap_tuning.hpp"
 #include "shipman/integrate/classic_euler.hpp"
 #include "shipman/integrate/dopri5.hpp"
 #include "shipman/io/history_csv.hpp"
@@ -23,6 +24,10 @@ namespace {
 
 using namespace shipman;
 
+// The heap as the CLI sets it (before main(), which benchmark_main supplies): without it the
+// classic set's large trajectories come from fresh mmap'ed memory at every iteration and
+// fault it in 4 KiB pages (bench/README.md).
+const bool kHeapTuned = (back_heap_with_huge_pages(), true);
 
 const ShipFile& mariner_file() {
   static const ShipFile file = load_ship_file(std::string(SHIPMAN_SOURCE_DIR) + "/data/ships/mariner.toml");

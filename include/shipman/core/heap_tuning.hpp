@@ -1,5 +1,5 @@
 #pragma once
-/// Heap settings for a short-lived process (the CLI). Not for a library to call: they
+/// Heap settings for a program (the CLI, the benchmarks). Not for a library to call: they
 /// change glibc's malloc for the whole process.
 
 namespace shipman {
@@ -12,8 +12,11 @@ namespace shipman {
 /// trajectories, JSON tree and strings one by one: a classic prediction takes about 6 800
 /// minor faults and 140 ms of CPU without these settings, about 600 and 60 ms with them.
 /// The four work together: leaving out any one of them costs nearly all of the gain
-/// (bench/README.md). Does nothing without glibc or under AddressSanitizer; without THP
-/// the heap is an ordinary one.
+/// (bench/README.md). A program that runs long fixed-step predictions in one process
+/// gains as much: without these settings glibc serves each large trajectory from fresh
+/// mmap'ed memory and faults it in anew, and the classic standard set takes about 75 ms
+/// in process instead of about 8. Does nothing without glibc or under AddressSanitizer;
+/// without THP the heap is an ordinary one.
 void back_heap_with_huge_pages();
 
 }  // namespace shipman
