@@ -43,9 +43,10 @@ class OutputFiles {
   void add(const std::vector<std::pair<std::filesystem::path, PiecewiseContent>>& files);
   /// Creates an empty temporary file (mode 0644) beside `target` and returns its path, for
   /// a writer that opens files by name (a PLplot driver, say) to write in its place, before
-  /// commit(). commit() renames it over `target` like the others; a failed set removes it.
-  /// The temporary's name hides it (".name.tmp-XXXXXX") and does not end in target's
-  /// extension.
+  /// commit(). commit() renames it over `target` like the others (left unwritten, it
+  /// replaces `target` with an empty file; removed, it fails the set before any rename); a
+  /// failed or abandoned set removes it. The temporary's name hides it (".name.tmp-XXXXXX")
+  /// and does not end in target's extension. Throws OutputError if it cannot be created.
   std::filesystem::path reserve(const std::filesystem::path& target);
   /// Renames each file over its path, in the order added.
   void commit();
