@@ -58,7 +58,7 @@ set(SHIPMAN_ENGINE_SOURCES
   src/core/units.cpp
   src/core/state.cpp
   src/core/atomic_file.cpp
-  src/core/large_blocks.cpp
+  src/core/heap_tuning.cpp
   src/model/coefficients.cpp
   src/model/abkowitz.cpp
   src/model/validate.cpp

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "shipman/core/atomic_file.hpp"
+#include "shipman/core/heap_tuning.hpp"
 #include "shipman/integrate/classic_euler.hpp"
 #include "shipman/integrate/dopri5.hpp"
 #include "shipman/io/history_csv.hpp"
@@ -23,6 +24,10 @@ namespace {
 
 using namespace shipman;
 
+// The heap as the CLI sets it (before main(), which benchmark_main supplies): without it the
+// classic set's large trajectories come from fresh mmap'ed memory at every iteration and
+// fault it in 4 KiB pages (bench/README.md).
+const bool kHeapTuned = (back_heap_with_huge_pages(), true);
 
 const ShipFile& mariner_file() {
   static const ShipFile file = load_ship_file(std::string(SHIPMAN_SOURCE_DIR) + "/data/ships/mariner.toml");
@@ -135,8 +140,8 @@ void BM_SpiralHistoryCsv(benchmark::State& state) {
 }
 BENCHMARK(BM_SpiralHistoryCsv)->Unit(benchmark::kMillisecond);
 
-/// Writing spiral.csv as the CLI does: rendered in pieces on N threads into a temporary
-/// file, then renamed (OutputFiles).
+/// Writing spiral.csv as the CLI does: rendered in pieces into a temporary file, then
+/// renamed (OutputFiles).
 void BM_WriteSpiralCsv(benchmark::State& state) {
   const Trajectory& history = classic_spiral_history();
   std::string dir = (std::filesystem::temp_directory_path() / "shipman-bench-XXXXXX").string();
@@ -148,12 +153,12 @@ void BM_WriteSpiralCsv(benchmark::State& state) {
       {std::filesystem::path(dir) / "spiral.csv", history_csv_pieces(history)}};
   for (auto _ : state) {
     OutputFiles out;
-    out.add(files, static_cast<unsigned>(state.range(0)));
+    out.add(files);
     out.commit();
   }
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(history.size()));
   std::filesystem::remove_all(dir);
 }
-BENCHMARK(BM_WriteSpiralCsv)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_WriteSpiralCsv)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

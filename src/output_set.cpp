@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
-#include <thread>
 
 #include "shipman/core/errors.hpp"
 #include "shipman/core/units.hpp"
@@ -61,7 +60,7 @@ std::vector<fs::path> write_text_outputs(const Prediction& p, const fs::path& di
   }
   const DeferredSignals defer;
   OutputFiles outputs;
-  outputs.add(files, std::clamp(std::thread::hardware_concurrency(), 1u, 4u));
+  outputs.add(files);
   outputs.commit();
   return paths;
 }

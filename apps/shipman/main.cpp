@@ -11,7 +11,7 @@
 #include <sstream>
 
 #include "shipman/core/errors.hpp"
-#include "shipman/core/large_blocks.hpp"
+#include "shipman/core/heap_tuning.hpp"
 #include "shipman/core/units.hpp"
 #include "shipman/io/names.hpp"
 #include "shipman/io/results_json.hpp"

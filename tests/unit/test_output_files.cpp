@@ -1,24 +1,22 @@
-// Output files (core/atomic_file.hpp), the history CSV's pieces (io/history_csv.hpp) and
-// the large-block allocator (core/large_blocks.hpp).
+// Output files (core/atomic_file.hpp) and the history CSV's pieces (io/history_csv.hpp).
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
+#include <csignal>
 #include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <sys/resource.h>
 #include <thread>
 #include <vector>
 
 #include "../support/temp_dir.hpp"
 #include "shipman/core/atomic_file.hpp"
 #include "shipman/core/errors.hpp"
-#include "shipman/core/large_blocks.hpp"
 #include "shipman/io/history_csv.hpp"
 
 namespace fs = std::filesystem;
@@ -33,6 +31,9 @@ std::string read(const fs::path& p) {
   s << in.rdbuf();
   return s.str();
 }
+
+constexpr fs::perms kMode644 =
+    fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read | fs::perms::others_read;
 
 std::vector<std::string> entries(const fs::path& dir) {
   std::vector<std::string> names;
@@ -71,61 +72,116 @@ Trajectory sample_trajectory(std::size_t n) {
 
 }  // namespace
 
-TEST(OutputFiles, PiecesAreWrittenInOrderWhateverTheThreads) {
-  for (unsigned threads : {0u, 1u, 2u, 3u, 8u}) {
-    TempDir dir;
-    OutputFiles out;
-    std::vector<std::pair<fs::path, PiecewiseContent>> files{
-        {dir.path / "a.txt", numbered("a", 1)},
-        {dir.path / "b.txt", numbered("b", 257)},  // more pieces than slots, many times over
-        {dir.path / "empty.txt", numbered("e", 0)},
-        {dir.path / "c.txt", numbered("c", 3)}};
-    out.add(files, threads);
-    EXPECT_EQ(entries(dir.path).size(), 4u) << "the temporaries, before commit";
-    out.commit();
-    EXPECT_EQ(entries(dir.path), (std::vector<std::string>{"a.txt", "b.txt", "c.txt", "empty.txt"}));
-    EXPECT_EQ(read(dir.path / "a.txt"), numbered_text("a", 1)) << threads << " threads";
-    EXPECT_EQ(read(dir.path / "b.txt"), numbered_text("b", 257)) << threads << " threads";
-    EXPECT_EQ(read(dir.path / "c.txt"), numbered_text("c", 3)) << threads << " threads";
-    EXPECT_EQ(read(dir.path / "empty.txt"), "");
-    EXPECT_EQ(fs::status(dir.path / "b.txt").permissions() & fs::perms::all,
-              fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read | fs::perms::others_read);
-  }
+TEST(OutputFiles, PiecesAreWrittenInOrder) {
+  TempDir dir;
+  OutputFiles out;
+  std::vector<std::pair<fs::path, PiecewiseContent>> files{
+      {dir.path / "a.txt", numbered("a", 1)},
+      {dir.path / "b.txt", numbered("b", 257)},
+      {dir.path / "empty.txt", numbered("e", 0)},
+      {dir.path / "c.txt", numbered("c", 3)}};
+  out.add(files);
+  EXPECT_EQ(entries(dir.path).size(), 4u) << "the temporaries, before commit";
+  out.commit();
+  EXPECT_EQ(entries(dir.path), (std::vector<std::string>{"a.txt", "b.txt", "c.txt", "empty.txt"}));
+  EXPECT_EQ(read(dir.path / "a.txt"), numbered_text("a", 1));
+  EXPECT_EQ(read(dir.path / "b.txt"), numbered_text("b", 257));
+  EXPECT_EQ(read(dir.path / "c.txt"), numbered_text("c", 3));
+  EXPECT_EQ(read(dir.path / "empty.txt"), "");
+  EXPECT_EQ(fs::status(dir.path / "b.txt").permissions() & fs::perms::all, kMode644);
+}
+
+TEST(OutputFiles, EachPieceIsRenderedOnceInOrderOnTheCallingThread) {
+  TempDir dir;
+  std::vector<std::size_t> rendered;
+  const std::thread::id caller = std::this_thread::get_id();
+  PiecewiseContent recorded{50, [&](std::size_t k, std::string& text) {
+                              EXPECT_EQ(std::this_thread::get_id(), caller);
+                              EXPECT_TRUE(text.empty()) << "each piece starts from an empty buffer";
+                              rendered.push_back(k);
+                              text += std::string(10000, static_cast<char>('a' + k % 26));
+                            }};
+  OutputFiles out;
+  out.add({{dir.path / "big.txt", recorded}});
+  out.commit();
+  std::vector<std::size_t> expected(50);
+  for (std::size_t k = 0; k < expected.size(); ++k) expected[k] = k;
+  EXPECT_EQ(rendered, expected);
+  const std::string text = read(dir.path / "big.txt");
+  ASSERT_EQ(text.size(), 500000u);
+  for (std::size_t k = 0; k < 50; ++k) EXPECT_EQ(text[10000 * k + 9999], static_cast<char>('a' + k % 26)) << k;
 }
 
 TEST(OutputFiles, NothingIsReplacedBeforeCommitAndAnUncommittedSetLeavesNoTrace) {
   TempDir dir;
   write_file_atomically(dir.path / "report.txt", "previous\n");
+  write_file_atomically(dir.path / "plot.png", "previous plot\n");
   {
     OutputFiles out;
     out.add(dir.path / "report.txt", "new\n");
-    out.add({{dir.path / "spiral.csv", numbered("s", 10)}}, 2);
+    out.add({{dir.path / "spiral.csv", numbered("s", 10)}});
+    std::ofstream(out.reserve(dir.path / "plot.png")) << "new plot\n";
     EXPECT_EQ(read(dir.path / "report.txt"), "previous\n");
+    EXPECT_EQ(read(dir.path / "plot.png"), "previous plot\n");
   }  // destroyed uncommitted: a failed run
-  EXPECT_EQ(entries(dir.path), std::vector<std::string>{"report.txt"});
+  EXPECT_EQ(entries(dir.path), (std::vector<std::string>{"plot.png", "report.txt"}));
   EXPECT_EQ(read(dir.path / "report.txt"), "previous\n");
+  EXPECT_EQ(read(dir.path / "plot.png"), "previous plot\n");
 }
 
 TEST(OutputFiles, ARendererThatThrowsFailsTheWholeSet) {
-  for (unsigned threads : {0u, 1u, 2u}) {
-    TempDir dir;
-    write_file_atomically(dir.path / "a.txt", "previous\n");
-    OutputFiles out;
-    PiecewiseContent failing{100, [](std::size_t k, std::string& text) {
-                               if (k == 37) throw std::runtime_error("piece 37 failed");
-                               text += "x";
-                             }};
-    std::vector<std::pair<fs::path, PiecewiseContent>> files{{dir.path / "a.txt", numbered("a", 5)},
-                                                             {dir.path / "b.txt", failing}};
-    try {
-      out.add(files, threads);
-      FAIL() << "expected the renderer's exception";
-    } catch (const std::runtime_error& e) {
-      EXPECT_STREQ(e.what(), "piece 37 failed");
-    }
-    EXPECT_EQ(entries(dir.path), std::vector<std::string>{"a.txt"}) << "no temporary left";
-    EXPECT_EQ(read(dir.path / "a.txt"), "previous\n");
+  TempDir dir;
+  write_file_atomically(dir.path / "a.txt", "previous a\n");
+  write_file_atomically(dir.path / "b.txt", "previous b\n");
+  OutputFiles out;
+  out.add(dir.path / "first.txt", "1\n");
+  PiecewiseContent failing{100, [](std::size_t k, std::string& text) {
+                             if (k == 37) throw std::runtime_error("piece 37 failed");
+                             text += "x";
+                           }};
+  std::vector<std::pair<fs::path, PiecewiseContent>> files{{dir.path / "a.txt", numbered("a", 5)},
+                                                           {dir.path / "b.txt", failing},
+                                                           {dir.path / "c.txt", numbered("c", 5)}};
+  try {
+    out.add(files);
+    FAIL() << "expected the renderer's exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "piece 37 failed");
   }
+  EXPECT_EQ(entries(dir.path), (std::vector<std::string>{"a.txt", "b.txt"})) << "no temporary left";
+  EXPECT_EQ(read(dir.path / "a.txt"), "previous a\n");
+  EXPECT_EQ(read(dir.path / "b.txt"), "previous b\n");
+  out.commit();  // the failed set was emptied: nothing to rename
+  EXPECT_EQ(entries(dir.path), (std::vector<std::string>{"a.txt", "b.txt"}));
+}
+
+TEST(OutputFiles, AWriteThatFailsIsNamedAndReplacesNothing) {
+  TempDir dir;
+  write_file_atomically(dir.path / "a.txt", "previous a\n");
+  write_file_atomically(dir.path / "big.txt", "previous big\n");
+  OutputFiles out;
+  out.add(dir.path / "a.txt", "new a\n");
+  // A file-size limit makes write() fail with EFBIG (its signal ignored), as a full disk would.
+  rlimit saved{};
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &saved), 0);
+  const auto previous_handler = std::signal(SIGXFSZ, SIG_IGN);
+  rlimit limited = saved;
+  limited.rlim_cur = 64 * 1024;
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &limited), 0);
+  std::string message;
+  try {
+    out.add({{dir.path / "big.txt", {20, [](std::size_t, std::string& text) { text += std::string(10000, 'x'); }}}});
+  } catch (const OutputError& e) {
+    message = e.what();
+  }
+  ::setrlimit(RLIMIT_FSIZE, &saved);
+  std::signal(SIGXFSZ, previous_handler);
+  EXPECT_NE(message.find("cannot write " + (dir.path / "big.txt").string() + ": write: File too large"),
+            std::string::npos)
+      << message;
+  EXPECT_EQ(entries(dir.path), (std::vector<std::string>{"a.txt", "big.txt"})) << "no temporary left";
+  EXPECT_EQ(read(dir.path / "a.txt"), "previous a\n");
+  EXPECT_EQ(read(dir.path / "big.txt"), "previous big\n");
 }
 
 TEST(OutputFiles, AFileThatCannotBeCreatedIsNamedAndTheOthersAreRemoved) {
@@ -144,11 +200,15 @@ TEST(OutputFiles, AFileThatCannotBeCreatedIsNamedAndTheOthersAreRemoved) {
   EXPECT_TRUE(entries(dir.path).empty()) << "first.txt's temporary is removed";
 }
 
-TEST(OutputFiles, ACommitThatCannotRenameSaysSo) {
+TEST(OutputFiles, ACommitThatCannotRenameSaysSoAndReplacesNothing) {
   TempDir dir;
+  write_file_atomically(dir.path / "a.txt", "previous a\n");
+  write_file_atomically(dir.path / "plot.png", "previous plot\n");
   fs::create_directory(dir.path / "report.txt");  // a directory where the file should go
   fs::create_directory(dir.path / "report.txt" / "inside");
   OutputFiles out;
+  out.add(dir.path / "a.txt", "new a\n");
+  std::ofstream(out.reserve(dir.path / "plot.png")) << "new plot\n";
   out.add(dir.path / "report.txt", "text\n");
   try {
     out.commit();
@@ -156,7 +216,80 @@ TEST(OutputFiles, ACommitThatCannotRenameSaysSo) {
   } catch (const OutputError& e) {
     EXPECT_NE(std::string(e.what()).find("report.txt: rename: "), std::string::npos) << e.what();
   }
-  EXPECT_EQ(entries(dir.path), std::vector<std::string>{"report.txt"}) << "no temporary left";
+  EXPECT_EQ(entries(dir.path), (std::vector<std::string>{"a.txt", "plot.png", "report.txt"})) << "no temporary left";
+  EXPECT_EQ(read(dir.path / "a.txt"), "previous a\n");
+  EXPECT_EQ(read(dir.path / "plot.png"), "previous plot\n");
+  EXPECT_TRUE(fs::is_directory(dir.path / "report.txt"));
+}
+
+TEST(OutputFiles, AReservedFileWrittenBySomeoneElseJoinsTheSet) {
+  TempDir dir;
+  write_file_atomically(dir.path / "plot.png", "previous plot\n");
+  OutputFiles out;
+  out.add(dir.path / "report.txt", "report\n");
+  const fs::path temporary = out.reserve(dir.path / "plot.png");
+  EXPECT_EQ(temporary.parent_path(), dir.path) << "beside its target, so the rename stays in one directory";
+  EXPECT_NE(temporary.filename(), "plot.png");
+  EXPECT_TRUE(fs::is_regular_file(temporary));
+  EXPECT_EQ(read(temporary), "") << "created empty";
+  EXPECT_EQ(fs::status(temporary).permissions() & fs::perms::all, kMode644);
+  {
+    std::ofstream writer(temporary, std::ios::binary | std::ios::trunc);  // as a PLplot driver opens it
+    writer << "\x89PNG new plot\n";
+  }
+  EXPECT_EQ(read(dir.path / "plot.png"), "previous plot\n") << "nothing replaced before commit";
+  out.commit();
+  EXPECT_EQ(entries(dir.path), (std::vector<std::string>{"plot.png", "report.txt"}));
+  EXPECT_EQ(read(dir.path / "plot.png"), "\x89PNG new plot\n");
+  EXPECT_EQ(read(dir.path / "report.txt"), "report\n");
+  EXPECT_EQ(fs::status(dir.path / "plot.png").permissions() & fs::perms::all, kMode644);
+}
+
+TEST(OutputFiles, AReservedFileLeftUnwrittenReplacesItsTargetWithAnEmptyFile) {
+  TempDir dir;
+  write_file_atomically(dir.path / "plot.pdf", "previous\n");
+  OutputFiles out;
+  out.reserve(dir.path / "plot.pdf");
+  out.commit();
+  EXPECT_EQ(entries(dir.path), std::vector<std::string>{"plot.pdf"});
+  EXPECT_EQ(read(dir.path / "plot.pdf"), "");
+}
+
+TEST(OutputFiles, AReservedFileThatIsGoneAtCommitFailsTheSetBeforeAnyRename) {
+  TempDir dir;
+  write_file_atomically(dir.path / "a.txt", "previous a\n");
+  write_file_atomically(dir.path / "plot.svg", "previous plot\n");
+  OutputFiles out;
+  out.add(dir.path / "a.txt", "new a\n");
+  fs::remove(out.reserve(dir.path / "plot.svg"));  // its writer removed it, say after failing
+  try {
+    out.commit();
+    FAIL() << "expected OutputError";
+  } catch (const OutputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot write " + (dir.path / "plot.svg").string() +
+                                         ": rename: No such file or directory"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(entries(dir.path), (std::vector<std::string>{"a.txt", "plot.svg"})) << "no temporary left";
+  EXPECT_EQ(read(dir.path / "a.txt"), "previous a\n");
+  EXPECT_EQ(read(dir.path / "plot.svg"), "previous plot\n");
+}
+
+TEST(OutputFiles, AReservationThatCannotBeCreatedIsNamedAndEmptiesTheSet) {
+  TempDir dir;
+  OutputFiles out;
+  out.add(dir.path / "first.txt", "1\n");
+  const fs::path target = dir.path / "missing" / "plot.png";
+  try {
+    out.reserve(target);
+    FAIL() << "expected OutputError";
+  } catch (const OutputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot write " + target.string() + ": create: No such file or directory"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_TRUE(entries(dir.path).empty()) << "first.txt's temporary is removed";
 }
 
 TEST(HistoryCsv, ThePiecesMakeTheWholeText) {
@@ -171,52 +304,4 @@ TEST(HistoryCsv, ThePiecesMakeTheWholeText) {
     EXPECT_EQ(static_cast<std::size_t>(std::count(whole.begin(), whole.end(), '\n')), rows + 1) << "header + rows";
   }
   EXPECT_EQ(history_csv(sample_trajectory(1)).substr(0, 6), "t [s],");
-}
-
-TEST(LargeBlocks, PooledBlocksAreReusedAndHoldTheirContents) {
-  constexpr std::size_t kBytes = 100 * 1024;  // the 128 KiB class
-  auto* a = static_cast<unsigned char*>(allocate_large_block(kBytes));
-  std::memset(a, 0xA5, kBytes);
-  auto* b = static_cast<unsigned char*>(allocate_large_block(kBytes));
-  EXPECT_NE(a, b);
-  EXPECT_TRUE(a + kBytes <= b || b + kBytes <= a) << "blocks do not overlap";
-  std::memset(b, 0x5A, kBytes);
-  EXPECT_EQ(a[0], 0xA5);
-  EXPECT_EQ(a[kBytes - 1], 0xA5);
-  free_large_block(a, kBytes);
-  void* c = allocate_large_block(120 * 1024);  // same class: the freed block comes back
-#if !defined(__SANITIZE_ADDRESS__)  // under AddressSanitizer every block is operator new's
-  EXPECT_EQ(c, a);
-#endif
-  free_large_block(c, 120 * 1024);
-  free_large_block(b, kBytes);
-  // Small and very large blocks, and a vector growing through every class.
-  void* small = allocate_large_block(100);
-  free_large_block(small, 100);
-  auto* huge = static_cast<unsigned char*>(allocate_large_block(5 << 20));
-#if !defined(__SANITIZE_ADDRESS__)
-  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(huge) % (2 << 20), 0u) << "2 MiB-aligned";
-#endif
-  huge[(5 << 20) - 1] = 1;
-  free_large_block(huge, 5 << 20);
-  std::vector<double, LargeBlockAllocator<double>> v;
-  for (int i = 0; i < 400000; ++i) v.push_back(i);
-  double sum = 0;
-  for (double x : v) sum += x;
-  EXPECT_EQ(sum, 399999.0 * 400000.0 / 2);
-}
-
-TEST(LargeBlocks, ThreadsShareThePool) {
-  auto churn = [](int seed) {
-    for (int i = 0; i < 200; ++i) {
-      const std::size_t bytes = (std::size_t{64} << (static_cast<std::size_t>(i + seed) % 5)) * 1024;
-      auto* p = static_cast<unsigned char*>(allocate_large_block(bytes));
-      std::memset(p, seed, bytes);
-      for (std::size_t k = 0; k < bytes; k += 4096) ASSERT_EQ(p[k], seed);
-      free_large_block(p, bytes);
-    }
-  };
-  std::thread t1(churn, 1), t2(churn, 2);
-  t1.join();
-  t2.join();
 }
