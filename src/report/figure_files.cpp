@@ -1,22 +1,14 @@
-// Writing figures to files (shipman/report/plots.hpp). A PNG or PDF is drawn into a
-// temporary beside its target (temporary_for) and renamed over it (rename_into_place); an
-// SVG is drawn into a scratch file beside its target, completed in memory and written by
-// write_file_atomically. Those are the three steps a run's OutputFiles set
-// (core/atomic_file.hpp) can take over: reserve(target), commit(), add(target, svg).
+// Writing figures to files (shipman/report/plots.hpp): each figure's SVG, PNG and PDF are
+// one OutputFiles set (core/atomic_file.hpp), drawn into the temporaries it reserves.
 // No PLplot here: plplot_renderer.cpp draws.
 
 #include "shipman/report/plots.hpp"
 
-#include <cerrno>
-#include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <sys/stat.h>
-#include <unistd.h>
 #include <vector>
 
 #include "report/plplot_renderer.hpp"
@@ -38,28 +30,6 @@ const char* plot_extension(PlotFormat f) {
 
 namespace {
 
-/// Creates an empty file ".NAME.tmp-XXXXXX" (mode 0644) beside `target`, proving its
-/// directory writable. Throws OutputError naming `target`.
-fs::path create_beside(const fs::path& target) {
-  const fs::path dir = target.has_parent_path() ? target.parent_path() : ".";
-  std::string name = ".";  // appended piecewise: "." + string trips GCC 12's -Wrestrict
-  name += target.filename().string();
-  name += ".tmp-XXXXXX";
-  std::string tmpl = (dir / name).string();
-  const int fd = ::mkstemp(tmpl.data());
-  if (fd < 0) throw OutputError("cannot write " + target.string() + ": " + std::strerror(errno));
-  ::fchmod(fd, 0644);
-  ::close(fd);
-  return tmpl;
-}
-
-/// The temporary a PNG or PDF `target` is drawn into before it replaces the target.
-fs::path temporary_for(const fs::path& target) { return create_beside(target); }
-
-/// Renames a finished temporary over its target; not forced to disk, as for every output
-/// (core/atomic_file.hpp). Throws fs::filesystem_error.
-void rename_into_place(const fs::path& temporary, const fs::path& target) { fs::rename(temporary, target); }
-
 std::string read_file(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   std::ostringstream s;
@@ -68,18 +38,11 @@ std::string read_file(const fs::path& file) {
   return s.str();
 }
 
-/// The SVG document of `figure`, drawn into `scratch` (an existing file, removed after).
+/// The SVG document of `figure`: PLplot draws into `scratch` (an existing file), the
+/// metadata is added in memory.
 std::string svg_document(const Figure& figure, const fs::path& scratch) {
-  std::error_code ec;
-  try {
-    const PlotFrame frame = render_figure(figure, PlotFormat::Svg, scratch, 0);
-    std::string svg = svg_with_metadata(read_file(scratch), figure, frame);
-    fs::remove(scratch, ec);
-    return svg;
-  } catch (...) {
-    fs::remove(scratch, ec);
-    throw;
-  }
+  const PlotFrame frame = render_figure(figure, PlotFormat::Svg, scratch, 0);
+  return svg_with_metadata(read_file(scratch), figure, frame);
 }
 
 }  // namespace
@@ -90,34 +53,34 @@ void write_figure(const Figure& figure, const fs::path& dir, const std::vector<P
   if (!fs::is_directory(dir, ec))
     throw OutputError(fmt::format("cannot write the plots: {} is not a directory", dir.string()));
   check_plot_drivers(formats);
+  // The figure's files are one OutputFiles set: PLplot draws each into a temporary the
+  // set reserves beside its target, and they replace their predecessors together.
+  OutputFiles files;
+  std::vector<fs::path> targets;
   for (PlotFormat format : formats) {
     const fs::path target = dir / (figure.name + "." + plot_extension(format));
-    try {
-      if (format == PlotFormat::Svg) {
-        // Drawn beside the target, completed in memory, written atomically in one piece.
-        write_file_atomically(target, svg_document(figure, create_beside(target)));
-      } else {
-        const fs::path tmp = temporary_for(target);
-        try {
-          render_figure(figure, format, tmp, png_width);
-          rename_into_place(tmp, target);
-        } catch (...) {
-          fs::remove(tmp, ec);
-          throw;
-        }
-      }
-    } catch (const fs::filesystem_error& e) {
-      throw OutputError(fmt::format("cannot write {}: {}", target.string(), e.code().message()));
+    const fs::path temporary = files.reserve(target);
+    if (format == PlotFormat::Svg) {
+      const std::string svg = svg_document(figure, temporary);
+      std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+      out << svg;
+      out.close();
+      if (!out) throw OutputError(fmt::format("cannot write {}: write failed", target.string()));
+    } else {
+      render_figure(figure, format, temporary, png_width);
     }
-    written.push_back(target);
+    targets.push_back(target);
   }
+  files.commit();
+  written.insert(written.end(), targets.begin(), targets.end());
 }
 
 std::string figure_svg(const Figure& figure) {
   std::error_code ec;
   const fs::path dir = fs::temp_directory_path(ec);
   if (ec) throw OutputError("cannot draw the plots: no temporary directory: " + ec.message());
-  return svg_document(figure, create_beside(dir / ("shipman-" + figure.name + ".svg")));
+  OutputFiles scratch;  // never committed: its temporary is removed when it goes
+  return svg_document(figure, scratch.reserve(dir / ("shipman-" + figure.name + ".svg")));
 }
 
 std::vector<Figure> write_plots(const Prediction& p, const fs::path& dir, std::vector<fs::path>& written) {

@@ -319,8 +319,8 @@ TEST(Plots, WriteFigureFailsClearlyAndLeavesOtherFiles) {
   } catch (const OutputError& e) {
     EXPECT_NE(std::string(e.what()).find("is not a directory"), std::string::npos) << e.what();
   }
-  // The PNG's name is taken by a directory: the SVG is written, the PNG fails by name,
-  // nothing half-written is left.
+  // The PNG's name is taken by a directory: the figure fails by the PNG's name, and as
+  // its files are one set, the SVG is not written either; nothing half-written is left.
   { std::ofstream(dir.path / "other.txt") << "keep"; }
   fs::create_directory(dir.path / "speed_zigzag.png");
   try {
@@ -329,8 +329,8 @@ TEST(Plots, WriteFigureFailsClearlyAndLeavesOtherFiles) {
   } catch (const OutputError& e) {
     EXPECT_NE(std::string(e.what()).find("speed_zigzag.png"), std::string::npos) << e.what();
   }
-  EXPECT_EQ(written, std::vector<fs::path>{dir.path / "speed_zigzag.svg"});
-  EXPECT_TRUE(fs::is_regular_file(dir.path / "speed_zigzag.svg"));
+  EXPECT_TRUE(written.empty());
+  EXPECT_FALSE(fs::exists(dir.path / "speed_zigzag.svg"));
   EXPECT_EQ(read_all(dir.path / "other.txt"), "keep");
   EXPECT_FALSE(has_temporaries(dir.path));
 }
