@@ -58,6 +58,7 @@ set(SHIPMAN_ENGINE_SOURCES
   src/core/units.cpp
   src/core/state.cpp
   src/core/atomic_file.cpp
+  src/core/output_directory.cpp
   src/core/heap_tuning.cpp
   src/model/coefficients.cpp
   src/model/abkowitz.cpp
@@ -131,7 +132,7 @@ add_library(shipman INTERFACE)
 add_library(shipman::shipman ALIAS shipman)
 target_link_libraries(shipman INTERFACE shipman_engine shipman_plots)
 
-add_executable(shipman_cli apps/shipman/main.cpp apps/shipman/study_command.cpp)
+add_executable(shipman_cli apps/shipman/main.cpp apps/shipman/study_command.cpp apps/shipman/standard_output.cpp)
 set_target_properties(shipman_cli PROPERTIES OUTPUT_NAME shipman)
 target_link_libraries(shipman_cli PRIVATE shipman::plots CLI11::CLI11 fmt::fmt shipman_warnings)
 

@@ -12,6 +12,7 @@
 
 #include "shipman/core/errors.hpp"
 #include "shipman/core/heap_tuning.hpp"
+#include "shipman/core/output_directory.hpp"
 #include "shipman/core/units.hpp"
 #include "shipman/io/names.hpp"
 #include "shipman/io/results_json.hpp"
@@ -20,6 +21,7 @@
 #include "shipman/prediction.hpp"
 #include "shipman/report/prediction_outputs.hpp"
 #include "shipman/report/text_report.hpp"
+#include "standard_output.hpp"
 #include "study_command.hpp"
 
 namespace {
@@ -202,6 +204,10 @@ int run_predict(const PredictArgs& a) {
   }
   if (!problems.empty()) throw InputError(problems);
 
+  if (!a.output_dir.empty()) {  // refused before the computing, not after (the check is repeated under the lock)
+    std::string why;
+    if (!replaceable_output_directory(a.output_dir, why)) throw OutputError("cannot write " + a.output_dir + ": " + why);
+  }
   Prediction p = [&] {
     try {
       return predict(file.ship, spec, options, a.ship_file);
@@ -213,13 +219,13 @@ int run_predict(const PredictArgs& a) {
   p.warnings.insert(p.warnings.begin(), file.warnings.begin(), file.warnings.end());
   const bool failed = !failed_runs(p).empty();
   if (a.imo_only) {  // the spec held the IMO maneuvers only
-    std::cout << (a.json ? imo_json(*p.imo).dump(2) + "\n"
-                         : fmt::format("{}\n{}\n\n{}", p.ship.title, std::string(p.ship.title.size(), '='),
-                                       imo_table(*p.imo, p.ship.display.imperial)));
+    cli::print(a.json ? imo_json(*p.imo).dump(2) + "\n"
+                      : fmt::format("{}\n{}\n\n{}", p.ship.title, std::string(p.ship.title.size(), '='),
+                                    imo_table(*p.imo, p.ship.display.imperial)));
     return failed ? kManeuverFailed : kOk;
   }
   if (a.output_dir.empty()) {
-    std::cout << (a.json ? results_json(p).dump(2) + "\n" : text_report(p));
+    cli::print(a.json ? results_json(p).dump(2) + "\n" : text_report(p));
   } else {
     const WrittenOutputs written = write_prediction_outputs(p, a.output_dir, {.plots = !a.no_plots});
     if (!a.quiet) {
@@ -249,9 +255,9 @@ int run_check(const std::string& path) {
   } catch (const InputError& e) {
     throw with_lines(e, file);
   }
-  std::cout << fmt::format("{}: OK: \"{}\", L = {:.2f} m, u0 = {:.2f} kn, {} X fit\n", path, file.ship.title,
-                           file.ship.particulars.length_between_perpendiculars, file.ship.approach_speed / units::kKnot,
-                           file.ship.propulsion ? "with" : "without");
+  cli::print(fmt::format("{}: OK: \"{}\", L = {:.2f} m, u0 = {:.2f} kn, {} X fit\n", path, file.ship.title,
+                         file.ship.particulars.length_between_perpendiculars, file.ship.approach_speed / units::kKnot,
+                         file.ship.propulsion ? "with" : "without"));
   return kOk;
 }
 
@@ -280,7 +286,11 @@ static const CLI::Validator kToleranceRange = bounds_validator(shipman::toleranc
 static const CLI::Validator kStepRange = bounds_validator(shipman::classic_step_problem, "1e-6..100");
 static const CLI::Validator kMaxStepRange = bounds_validator(shipman::max_step_problem, "1e-6..1e4");
 
-int main(int argc, char** argv) {
+static int run(int argc, char** argv);
+
+int main(int argc, char** argv) { return shipman::cli::finish_standard_output(run(argc, argv)); }
+
+static int run(int argc, char** argv) {
   shipman::back_heap_with_huge_pages();  // a short run spends less in page faults (bench/README.md)
   CLI::App app{"shipman - prediction of the standard maneuvers of surface ships\n"
                "(turning circle, zig-zag, spiral) from the nonlinear Abkowitz model;\n"

@@ -2,16 +2,19 @@
 // the study library (include/shipman/study/). No physics here.
 
 #include "study_command.hpp"
+#include "standard_output.hpp"
 
 #include <chrono>
 #include <cstdio>
 #include <fmt/format.h>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <unistd.h>
 
 #include "shipman/core/errors.hpp"
+#include "shipman/core/output_directory.hpp"
 #include "shipman/study/results.hpp"
 #include "shipman/study/study.hpp"
 #include "shipman/study/study_plots.hpp"
@@ -97,6 +100,18 @@ void print_plots(const StudyPlots& plots, bool quiet) {
   if (!quiet && !plots.written.empty()) std::cerr << fmt::format("shipman: wrote {} plot files to plots/\n", plots.written.size());
 }
 
+/// f(), writing into `out`'s staging directory, with the staging path in an OutputError's
+/// message replaced by the output directory's, and a note that nothing was replaced.
+template <class F>
+auto staged(const OutputDirectory& out, F f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const OutputError& e) {
+    throw OutputError(fmt::format("{}\n(nothing was replaced: {} holds what it held before)",
+                                  out.name_in_message(e.what()), out.target().string()));
+  }
+}
+
 int exit_code(const StudyResults& r) {
   for (const auto& c : r.cases)
     if (c.status != "ok") return kCaseFailed;
@@ -165,14 +180,14 @@ int StudyCommands::run_study() const {
   options.jobs = jobs_;
   if (!shard_.empty()) std::tie(options.shard_index, options.shard_count) = parse_shard(shard_);
   if (list_) {
-    std::cout << fmt::format("{}: OK: \"{}\", {} case{} ({}), base {}\n", study_file_, study.title, study.cases.size(),
-                             study.cases.size() == 1 ? "" : "s", study.kind, study.base_file);
+    print(fmt::format("{}: OK: \"{}\", {} case{} ({}), base {}\n", study_file_, study.title, study.cases.size(),
+                      study.cases.size() == 1 ? "" : "s", study.kind, study.base_file));
     for (const auto& c : study.cases) {
       if (c.index % options.shard_count != options.shard_index) continue;
       std::string set;
       for (const auto& i : c.inputs) set += (set.empty() ? "" : ", ") + i.key + " = " + i.text;
-      std::cout << fmt::format("  {:>4}  {}{}{}\n", c.index, c.name, set.empty() ? "" : ": " + set,
-                               c.invalid.empty() ? "" : "  [invalid: " + c.invalid + "]");
+      print(fmt::format("  {:>4}  {}{}{}\n", c.index, c.name, set.empty() ? "" : ": " + set,
+                        c.invalid.empty() ? "" : "  [invalid: " + c.invalid + "]"));
     }
     return kOk;
   }
@@ -182,14 +197,27 @@ int StudyCommands::run_study() const {
   for (const auto& f : formats)
     if (f != "svg" && f != "png" && f != "pdf")
       throw InputError({{"", 0, "--plots", fmt::format("unknown plot format \"{}\"; expected svg, png or pdf", f)}});
-  options.output_dir = output_dir_;
+  // Every file goes into a staging directory that replaces DIR whole once all are written
+  // (docs/faults.md): cases/, the summary and the plots are one set.
+  OutputDirectory out(output_dir_, "study");
+  options.output_dir = out.staging();
   const bool complete_run = options.shard_count == 1;
   options.keep_predictions = complete_run && !formats.empty() && study.cases.size() <= study.output.overlay_limit;
   ProgressDisplay display(progress_, quiet_);
   options.progress = [&](const StudyProgress& p) { display.update(p); };
-  const StudyResults results = shipman::run_study(study, options);
-  const auto written = write_study_summary(results, output_dir_);
-  if (complete_run) print_plots(write_study_plots(results, output_dir_, formats), quiet_);
+  std::vector<std::filesystem::path> written;
+  std::optional<StudyPlots> plots;
+  const StudyResults results = staged(out, [&] {
+    StudyResults r = shipman::run_study(study, options);
+    written = write_study_summary(r, out.staging());
+    if (complete_run) plots = write_study_plots(r, out.staging(), formats);
+    return r;
+  });
+  out.commit();
+  if (plots) {
+    plots->problem = out.name_in_message(plots->problem);
+    print_plots(*plots, quiet_);
+  }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!quiet_) {
     std::cerr << fmt::format("shipman: {} case{} in {:.1f} s ({:.1f} cases/s); wrote", results.cases.size(),
@@ -219,7 +247,6 @@ int StudyCommands::run_merge() const {
     StudyResults shard = study_results_from_json(j, path);
     // Each case's results.json stays in its shard: name it relative to the merged output.
     std::error_code ec;
-    std::filesystem::create_directories(merge_output_, ec);
     const auto to_shard = std::filesystem::proximate(std::filesystem::absolute(dir), std::filesystem::absolute(merge_output_), ec);
     if (!ec)
       for (auto& c : shard.cases)
@@ -227,11 +254,24 @@ int StudyCommands::run_merge() const {
     shards.emplace_back(path, std::move(shard));
   }
   const StudyResults merged = merge_study_results(shards);
-  const auto written = write_study_summary(merged, merge_output_);
+  std::error_code ec;
+  for (const auto& dir : merge_dirs_)
+    if (std::filesystem::equivalent(dir, merge_output_, ec))
+      throw OutputError(fmt::format("cannot write {}: it is one of the shard directories being merged; the merged set "
+                                    "replaces its output directory whole, so give another one",
+                                    merge_output_));
   const std::vector<std::string> formats = no_plots_ ? std::vector<std::string>{}
                                            : plots_.empty() ? std::vector<std::string>{"svg"}
                                                             : split_formats(plots_);
-  print_plots(write_study_plots(merged, merge_output_, formats), quiet_);
+  OutputDirectory out(merge_output_, "merge");  // one set, replacing OUT whole (docs/faults.md)
+  std::vector<std::filesystem::path> written;
+  StudyPlots plots = staged(out, [&] {
+    written = write_study_summary(merged, out.staging());
+    return write_study_plots(merged, out.staging(), formats);
+  });
+  out.commit();
+  plots.problem = out.name_in_message(plots.problem);
+  print_plots(plots, quiet_);
   if (!quiet_) {
     std::cerr << fmt::format("shipman: merged {} cases from {} director{} into", merged.cases.size(), shards.size(),
                              shards.size() == 1 ? "y" : "ies");

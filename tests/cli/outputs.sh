@@ -2,7 +2,8 @@
 # Usage: outputs.sh SHIPMAN MARINER DIVERGENT
 # predict -o writes every output, all parseable, with no NaN; a divergent ship is reported
 # as failed (exit 4) with its other maneuvers complete; an unwritable directory fails with
-# exit 3 and leaves the previous outputs intact.
+# exit 3 and leaves the previous outputs intact; a directory holding what shipman did not
+# write is refused (docs/faults.md).
 set -u
 exe=$1; mariner=$2; divergent=$3
 dir=$(mktemp -d); trap 'chmod -R u+w "$dir"; rm -rf "$dir"' EXIT
@@ -33,16 +34,29 @@ if [ "$(id -u)" -ne 0 ]; then
   cmp -s "$dir/out/report.txt" "$dir/report.before" || fail "previous report changed"
   chmod u+w "$dir/out"
 fi
-# One output that cannot be put in place (a directory where spiral.csv goes): exit 3,
-# the file named, and none of the set replaced (they are renamed only once all can be).
+# Something shipman did not write inside a previous set (a directory where spiral.csv
+# goes): the set is replaced whole, so the run is refused with exit 3, the entry named,
+# and nothing replaced or removed.
 mkdir -p "$dir/set" && "$exe" predict "$mariner" -o "$dir/set" -q --classic --no-plots || fail "set: first run failed"
 cp "$dir/set/report.txt" "$dir/set.report.before"
 rm "$dir/set/spiral.csv" && mkdir -p "$dir/set/spiral.csv/keep"
 "$exe" predict "$mariner" -o "$dir/set" -q --no-plots 2>"$dir/err"; code=$?
 [ "$code" -eq 3 ] || fail "blocked spiral.csv: expected exit 3, got $code"
-grep -q 'cannot write .*spiral.csv: rename: Is a directory' "$dir/err" || fail "blocked spiral.csv: no clear message: $(cat "$dir/err")"
+grep -q 'cannot write .*set: it holds spiral.csv/, which shipman did not write' "$dir/err" || fail "blocked spiral.csv: no clear message: $(cat "$dir/err")"
 cmp -s "$dir/set/report.txt" "$dir/set.report.before" || fail "blocked spiral.csv: report.txt was replaced"
-ls -a "$dir/set" | grep -q '\.tmp-' && fail "blocked spiral.csv: temporary file left behind"
+[ -d "$dir/set/spiral.csv/keep" ] || fail "blocked spiral.csv: the directory in the way was removed"
+ls -A "$dir" | grep -q 'staging' && fail "blocked spiral.csv: staging directory left behind"
+# A user's directory is never replaced: -o naming a directory with other files, or the
+# current directory, is refused (exit 3) and leaves them.
+mkdir -p "$dir/mine" && echo "my notes" >"$dir/mine/notes.txt"
+"$exe" predict "$mariner" -o "$dir/mine" -q 2>"$dir/err"; code=$?
+[ "$code" -eq 3 ] || fail "user directory: expected exit 3, got $code"
+grep -q 'it holds notes.txt, which shipman did not write' "$dir/err" || fail "user directory: no clear message: $(cat "$dir/err")"
+[ "$(cat "$dir/mine/notes.txt")" = "my notes" ] && [ "$(ls -A "$dir/mine")" = notes.txt ] || fail "user directory changed"
+(cd "$dir/mine" && "$exe" predict "$mariner" -o . -q 2>"$dir/err"); code=$?
+[ "$code" -eq 3 ] || fail "-o .: expected exit 3, got $code"
+grep -q 'it is the current directory' "$dir/err" || fail "-o .: no clear message: $(cat "$dir/err")"
+[ "$(ls -A "$dir/mine")" = notes.txt ] || fail "-o . changed the directory"
 # As root permissions do not stop writes: a path whose parent is a file cannot be created.
 touch "$dir/afile"
 "$exe" predict "$mariner" -o "$dir/afile/out" -q 2>"$dir/err"; code=$?

@@ -3,14 +3,15 @@
 # The plots and report.html of `shipman predict SHIP -o DIR` (issue 3, docs/plots.md).
 #   outputs         every plot file is written and valid (check_plots.py)
 #   html            report.html renders in headless Chromium (check_report.py)
-#   driver_missing  no PLplot cairo driver: exit 3, a clear message, the text outputs complete
+#   driver_missing  no PLplot cairo driver: exit 3, a clear message, the previous set unchanged
 #   blocked         a plot's name taken by a directory: exit 3, the message names it, the
-#                   text outputs complete, the previous report.html untouched
+#                   previous set unchanged (docs/faults.md)
 set -u
 mode=$1; exe=$2; mariner=$3
 here=$(cd "$(dirname "$0")" && pwd)
 dir=$(mktemp -d); trap 'rm -rf "$dir"' EXIT
 fail() { printf 'FAIL: %s\n' "$1"; exit 1; }
+snapshot() { (cd "$1" && find . -print0 | sort -z | xargs -0 -I{} sh -c 'if [ -f "{}" ]; then md5sum "{}"; else echo "{}"; fi'); }
 figures="turning_circle_35 speed_turning zigzag_20_20_starboard zigzag_10_10_starboard speed_zigzag spiral spiral_l_over_r pull_out"
 text_files="report.txt results.json turning_+35.0.csv zigzag_20_20_starboard.csv zigzag_10_10_starboard.csv spiral.csv"
 
@@ -44,27 +45,31 @@ html)
     --heading "Warnings" || fail "report.html"
   ;;
 driver_missing)
+  # A previous complete set (no plots), then a run whose plots cannot be drawn: exit 3, a
+  # clear message, and the previous set exactly as it was (the set is one unit).
+  "$exe" predict "$mariner" -o "$dir/out" -q --no-plots || fail "first run exited $?"
+  before=$(snapshot "$dir/out")
   mkdir -p "$dir/empty_drivers"
   PLPLOT_DRV_DIR="$dir/empty_drivers" "$exe" predict "$mariner" -o "$dir/out" -q 2>"$dir/err"; code=$?
   [ "$code" -eq 3 ] || fail "expected exit 3 without PLplot drivers, got $code"
   grep -q 'PLplot driver "svgcairo" is not installed (Debian package plplot-driver-cairo' "$dir/err" \
     || fail "no clear message: $(cat "$dir/err")"
-  grep -q 'report.txt, results.json and the CSV histories were written' "$dir/err" || fail "does not say what was written"
-  for f in $text_files; do [ -s "$dir/out/$f" ] || fail "missing $f"; done
-  cmp -s "$dir/out/report.txt" "$dir/stdout.txt" || fail "report.txt incomplete"
-  python3 -c "import json,sys; json.load(open(sys.argv[1]))" "$dir/out/results.json" || fail "results.json not valid"
-  ls "$dir/out" | grep -qE '\.(svg|png|pdf|html)$' && fail "plot files written without drivers: $(ls "$dir/out")"
+  grep -q 'nothing was replaced' "$dir/err" || fail "does not say that nothing was replaced: $(cat "$dir/err")"
+  [ "$(snapshot "$dir/out")" = "$before" ] || fail "the previous set changed"
+  ls -A "$dir" | grep -q 'staging' && fail "staging directory left: $(ls -A "$dir")"
   ;;
 blocked)
+  # A directory where a plot goes, inside a previous set: not shipman's, so the run is
+  # refused (exit 3, the entry named) and nothing is replaced or removed.
+  "$exe" predict "$mariner" -o "$dir/out" -q --no-plots || fail "first run exited $?"
   mkdir -p "$dir/out/spiral.png"
-  echo "previous report" >"$dir/out/report.html"
+  before=$(snapshot "$dir/out")
   "$exe" predict "$mariner" -o "$dir/out" -q 2>"$dir/err"; code=$?
-  [ "$code" -eq 3 ] || fail "expected exit 3 when spiral.png cannot be written, got $code"
+  [ "$code" -eq 3 ] || fail "expected exit 3 when spiral.png is a directory, got $code"
   grep -q 'spiral.png' "$dir/err" || fail "the message does not name the file: $(cat "$dir/err")"
-  for f in $text_files; do [ -s "$dir/out/$f" ] || fail "missing $f"; done
+  [ "$(snapshot "$dir/out")" = "$before" ] || fail "the previous set changed"
   cmp -s "$dir/out/report.txt" "$dir/stdout.txt" || fail "report.txt incomplete"
-  [ "$(cat "$dir/out/report.html")" = "previous report" ] || fail "report.html was replaced though the plots failed"
-  ls -a "$dir/out" | grep -q '\.tmp-' && fail "temporary file left behind: $(ls -a "$dir/out")"
+  ls -A "$dir" | grep -q 'staging' && fail "staging directory left: $(ls -A "$dir")"
   ;;
 *) fail "unknown mode $mode" ;;
 esac

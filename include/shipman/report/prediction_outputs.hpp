@@ -1,6 +1,6 @@
 #pragma once
 /// The whole output set of `shipman predict -o DIR`: the text outputs
-/// (shipman/output_set.hpp), then the plots and report.html (docs/plots.md).
+/// (shipman/output_set.hpp), the plots and report.html (docs/plots.md), as one unit.
 
 #include <filesystem>
 #include <vector>
@@ -19,10 +19,13 @@ struct WrittenOutputs {
   std::vector<std::filesystem::path> plots;  ///< every plot file (.svg, .png, .pdf) and report.html
 };
 
-/// Writes the output set of `p` into `dir`: the text outputs as one all-or-nothing set,
-/// then (unless options.plots is false) every plot and report.html. Interrupts are held
-/// back until the last file is in place. Throws OutputError naming the path and the
-/// reason; a failure while plotting leaves the new text outputs complete, and says so.
+/// Writes the output set of `p` as the directory `dir`: the text outputs and (unless
+/// options.plots is false) every plot and report.html, all staged beside `dir` and put in
+/// its place as one unit (shipman/core/output_directory.hpp): after a failure, an
+/// interrupt or a kill at any instant, `dir` holds the previous set or the new one.
+/// `dir` must be absent, empty or a previous shipman output set. Returns the paths under
+/// `dir`. Throws OutputError naming the path and the reason (also when another run is
+/// writing `dir`); `dir` is then unchanged.
 WrittenOutputs write_prediction_outputs(const Prediction& p, const std::filesystem::path& dir,
                                         const PredictionOutputOptions& options = {});
 
