@@ -98,6 +98,22 @@ foreach(case_regex
 endforeach()
 
 add_test(NAME cli.sigint_keeps_outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/sigint.sh ${SHIPMAN_EXE} ${MARINER})
+# Output sets survive a kill at any instant (docs/faults.md): fewer trials under the
+# sanitizers, whose runs are many times slower.
+if(SHIPMAN_SANITIZE)
+  set(SHIPMAN_KILL_TRIALS 6)
+else()
+  set(SHIPMAN_KILL_TRIALS 16)
+endif()
+add_test(NAME cli.random_kill
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/random_kill.py ${SHIPMAN_EXE} ${MARINER}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/study/small_monte_carlo.toml ${SHIPMAN_KILL_TRIALS})
+foreach(mode stdout concurrent full_disk read_only)
+  add_test(NAME cli.faults.${mode}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/faults.sh ${mode} ${SHIPMAN_EXE} ${MARINER}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/study/small_monte_carlo.toml)
+  set_tests_properties(cli.faults.${mode} PROPERTIES SKIP_RETURN_CODE 77)
+endforeach()
 add_test(NAME cli.outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/outputs.sh ${SHIPMAN_EXE} ${MARINER} ${BAD}/divergent.toml)
 
 # Studies (issue 4)

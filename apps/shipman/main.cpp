@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fmt/format.h>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "shipman/core/errors.hpp"
@@ -204,10 +205,10 @@ int run_predict(const PredictArgs& a) {
   }
   if (!problems.empty()) throw InputError(problems);
 
-  if (!a.output_dir.empty()) {  // refused before the computing, not after (the check is repeated under the lock)
-    std::string why;
-    if (!replaceable_output_directory(a.output_dir, why)) throw OutputError("cannot write " + a.output_dir + ": " + why);
-  }
+  // Checked and locked before the computing, so that a refusal comes at once and a second
+  // run into the same directory is refused (docs/faults.md).
+  std::optional<OutputDirectory> out;
+  if (!a.output_dir.empty() && !a.imo_only) out.emplace(a.output_dir, "predict");
   Prediction p = [&] {
     try {
       return predict(file.ship, spec, options, a.ship_file);
@@ -227,7 +228,7 @@ int run_predict(const PredictArgs& a) {
   if (a.output_dir.empty()) {
     cli::print(a.json ? results_json(p).dump(2) + "\n" : text_report(p));
   } else {
-    const WrittenOutputs written = write_prediction_outputs(p, a.output_dir, {.plots = !a.no_plots});
+    const WrittenOutputs written = write_prediction_outputs(p, *out, {.plots = !a.no_plots});
     if (!a.quiet) {
       std::cerr << fmt::format("shipman: wrote {} files to {}/:", written.text.size() + written.plots.size(),
                                a.output_dir);

@@ -13,7 +13,6 @@ bool failed = false;
 }  // namespace
 
 void print(std::string_view text) {
-  std::cout.flush();  // what CLI11 or others wrote through std::cout goes first
   if (std::fwrite(text.data(), 1, text.size(), stdout) == text.size()) return;
   if (!failed) first_error = errno;
   failed = true;

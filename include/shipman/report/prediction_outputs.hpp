@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "shipman/core/output_directory.hpp"
 #include "shipman/prediction.hpp"
 
 namespace shipman {
@@ -27,6 +28,11 @@ struct WrittenOutputs {
 /// `dir`. Throws OutputError naming the path and the reason (also when another run is
 /// writing `dir`); `dir` is then unchanged.
 WrittenOutputs write_prediction_outputs(const Prediction& p, const std::filesystem::path& dir,
+                                        const PredictionOutputOptions& options = {});
+
+/// The same into an OutputDirectory made beforehand (so that its checks and its lock come
+/// before the computing, as `shipman predict -o` does), committed here.
+WrittenOutputs write_prediction_outputs(const Prediction& p, OutputDirectory& out,
                                         const PredictionOutputOptions& options = {});
 
 }  // namespace shipman
