@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "report/html_parts.hpp"
 #include "report/markup.hpp"
 #include "shipman/core/atomic_file.hpp"
 #include "shipman/core/errors.hpp"
@@ -623,3 +624,30 @@ void write_plots_and_html_report(const Prediction& p, const fs::path& dir, std::
 }
 
 }  // namespace shipman
+
+// The pieces the study's report.html shares (report/html_parts.hpp).
+namespace shipman::html_parts {
+
+std::string style() { return kStyle; }
+
+std::string table(const std::vector<std::string>& head, const std::vector<std::vector<std::string>>& rows,
+                  const std::string& cls, const std::string& caption) {
+  Page page;
+  page.table(head, rows, cls, caption);
+  return page.str();
+}
+
+std::string th(const std::string& name, const std::string& unit) { return shipman::th(name, unit); }
+
+std::string figures(const std::vector<HtmlPlot>& plots) {
+  Page page;
+  std::vector<bool> placed(plots.size(), false);
+  shipman::figures(page, plots, "", placed);
+  return page.str();
+}
+
+std::string num(const std::optional<double>& v, int decimals) { return shipman::num(v, decimals); }
+
+std::string escape(std::string_view s) { return esc(s); }
+
+}  // namespace shipman::html_parts

@@ -150,6 +150,22 @@ PlotFrame draw(plstream& pls, const Figure& f, double width, double height, doub
   const double y_label_disp = 1.2 + 0.62 * y_tick_chars + 1.0;
   const double x_label_disp = 3.2;
   double vx0 = (y_label_disp + 1.2) * line_x, vx1 = 1 - 2.0 * line_x;
+  // Room right of the axes: a legend there, then the colour bar.
+  const bool legend_right = f.legend == LegendPlace::Right && !entries.empty();
+  double legend_sample_mm = 0, legend_w_mm = 0, bar_w_mm = 0, bar_total_mm = 0;
+  std::size_t bar_tick_chars = 0;
+  if (legend_right) {
+    std::size_t longest = 0;
+    for (const PlotLine* l : entries) longest = std::max(longest, text_chars(l->legend));
+    legend_sample_mm = 2.8 * ch;
+    legend_w_mm = legend_sample_mm + (0.62 * static_cast<double>(std::min<std::size_t>(longest, 48)) + 2.6) * ch * kLegendText;
+  }
+  if (f.color_bar) {
+    bar_tick_chars = tick_label_chars(f.color_bar->min, f.color_bar->max);
+    bar_w_mm = 1.4 * ch;
+    bar_total_mm = 1.5 * ch + bar_w_mm + (0.62 * static_cast<double>(bar_tick_chars) + 3.4) * ch;
+  }
+  vx1 -= (legend_w_mm + bar_total_mm) / page_w;
   // Legend below: as many columns as the longest entry allows.
   int ncol = 1, nrow = static_cast<int>(entries.size());
   if (f.legend == LegendPlace::Below && !entries.empty()) {
@@ -252,8 +268,33 @@ PlotFrame draw(plstream& pls, const Figure& f, double width, double height, doub
   if (!f.subtitle.empty()) pls.mtex("t", 0.9 * 0.85 / subtitle_size, 0.5, 0.5, f.subtitle.c_str());
   pls.schr(ch, 1.0);
 
+  // The colour bar: the scale's steps as filled boxes, ticks and label on its right.
+  auto draw_color_bar = [&] {
+    if (!f.color_bar) return;
+    double lo = f.color_bar->min, hi = f.color_bar->max;
+    if (!(hi > lo)) hi = lo + 1;
+    const double bx0 = vx1 + (legend_w_mm + 1.5 * ch) / page_w, bx1 = bx0 + bar_w_mm / page_w;
+    pls.vpor(bx0, bx1, vy0, vy1);
+    pls.wind(0, 1, lo, hi);
+    for (int k = 0; k < kScaleColors; ++k) {
+      const double y0k = lo + (hi - lo) * k / kScaleColors, y1k = lo + (hi - lo) * (k + 1) / kScaleColors;
+      PLFLT xs[4] = {0, 1, 1, 0}, ys[4] = {y0k, y0k, y1k, y1k};
+      pls.col0(kScaleColor0 + k);
+      pls.fill(4, xs, ys);
+    }
+    pls.col0(1);
+    pls.width(1.0 * scale);
+    pls.schr(ch * 0.85, 1.0);
+    pls.box("bc", 0, 0, "bcmstvf", 0, 0);
+    pls.mtex("r", 0.62 * static_cast<double>(bar_tick_chars) / 0.85 + 1.6, 0.5, 0.5, f.color_bar->label.c_str());
+    pls.schr(ch, 1.0);
+  };
+
   // Legend.
-  if (entries.empty()) return frame;
+  if (entries.empty()) {
+    draw_color_bar();
+    return frame;
+  }
   const PLINT ne = static_cast<PLINT>(entries.size());
   std::vector<PLINT> opt(ne), text_colors(ne, 1), line_colors(ne), line_styles(ne, 1), symbol_colors(ne),
       symbol_numbers(ne, 1), box_colors(ne, 0), box_patterns(ne, 0);
@@ -286,17 +327,25 @@ PlotFrame draw(plstream& pls, const Figure& f, double width, double height, doub
       lx = 0;
       ly = (x_label_disp + 1.0) * line_y / (vy1 - vy0);
       break;
+    case LegendPlace::Right:
+      position = PL_POSITION_OUTSIDE | PL_POSITION_RIGHT;
+      lx = 0.6 * ch / ((vx1 - vx0) * page_w);
+      ly = 0;
+      break;
   }
+  const PLFLT legend_plot_width =
+      legend_right ? legend_sample_mm / ((vx1 - vx0) * page_w) : static_cast<PLFLT>(kLegendPlotWidth);
   if (f.legend != LegendPlace::Below) {
     ncol = 1;
     nrow = ne;
   }
   pls.width(1.0 * scale);
   pls.legend(&lw, &lh, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX | (ncol > 1 ? PL_LEGEND_ROW_MAJOR : 0), position,
-             lx, ly, kLegendPlotWidth, 0, 2, 1, nrow, ncol, ne, opt.data(), 1.0, kLegendText, kLegendSpacing, 0.0,
+             lx, ly, legend_plot_width, 0, 2, 1, nrow, ncol, ne, opt.data(), 1.0, kLegendText, kLegendSpacing, 0.0,
              text_colors.data(), texts.data(), box_colors.data(), box_patterns.data(), box_scales.data(),
              box_widths.data(), line_colors.data(), line_styles.data(), line_widths.data(), symbol_colors.data(),
              symbol_scales.data(), symbol_numbers.data(), symbols.data());
+  draw_color_bar();
   return frame;
 }
 

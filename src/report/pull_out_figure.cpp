@@ -30,7 +30,7 @@ Figure pull_out_figure(const std::vector<PullOutSeries>& series, const PlotSetti
   ValueRange xr, yr;
   std::size_t index = 0;
   for (const auto& s : series) {
-    const int color = series_color(index++);
+    const int color = series_color(settings, index++);
     if (!usable(s.trajectory)) continue;
     const Trajectory& tr = s.trajectory;
     const double t0 = std::max(tr.front().t, s.t_release - 120), t1 = tr.back().t;

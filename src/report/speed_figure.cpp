@@ -28,7 +28,7 @@ Figure speed_figure(const std::vector<TimeSeries>& series, const PlotSettings& s
   ValueRange xr, yr;
   std::size_t index = 0;
   for (const auto& s : series) {
-    const int color = series_color(index++);
+    const int color = series_color(settings, index++);
     if (!usable(s.trajectory)) continue;
     PlotLine l;
     l.legend = s.name;

@@ -62,7 +62,7 @@ Figure spiral_figure(const std::vector<SpiralSeries>& series, const PlotSettings
       const bool down = directions[w] <= 0;
       PlotLine line;
       line.series = true;
-      line.color = single ? series_color(down ? 0 : 1) : series_color(i);
+      line.color = single ? series_color(down ? 0 : 1) : series_color(settings, i);
       // Large open down-triangles under small filled up-triangles: where the sweeps
       // coincide (a stable ship) both stay visible.
       line.style = down ? 1 : 2;

@@ -108,7 +108,7 @@ Figure turning_circle_figure(const std::vector<TurningSeries>& series, const Plo
   std::size_t index = 0;
   bool labelled_port = false, labelled_starboard = false;
   for (const auto& s : series) {
-    const int color = series_color(index++);
+    const int color = series_color(settings, index++);
     const Trajectory& tr = s.trajectory;
     if (!usable(tr)) continue;
     // Outlines first, so the track is drawn over them. The first one (at the execute)

@@ -38,8 +38,8 @@ Figure zigzag_figure(const std::vector<ZigzagSeries>& series, const PlotSettings
     rud.legend = single ? "rudder angle δ" : s.name + ": rudder δ";
     psi.series = rud.series = true;
     // One run: heading and rudder in two colours; several: one colour per run.
-    psi.color = single ? series_color(0) : series_color(i);
-    rud.color = single ? series_color(1) : series_color(i);
+    psi.color = single ? series_color(0) : series_color(settings, i);
+    rud.color = single ? series_color(1) : series_color(settings, i);
     psi.width = 2.6;
     rud.width = 1.8;
     rud.style = 2;
@@ -62,7 +62,7 @@ Figure zigzag_figure(const std::vector<ZigzagSeries>& series, const PlotSettings
       refs.push_back(deg(s.heading));
       refs.push_back(-deg(s.heading));
     }
-    PlotLine ex = marker("", NAN, NAN, kRing, series_color(single ? 0 : i), 1.2);
+    PlotLine ex = marker("", NAN, NAN, kRing, single ? series_color(0) : series_color(settings, i), 1.2);
     for (double t : s.execute_times) {
       if (t < tr.front().t || t > tr.back().t) continue;
       ex.x.push_back(t);
@@ -73,7 +73,7 @@ Figure zigzag_figure(const std::vector<ZigzagSeries>& series, const PlotSettings
       f.lines.push_back(std::move(ex));
     }
     if (s.measures) {
-      PlotLine m = marker("", NAN, NAN, kDiamond, series_color(single ? 0 : i), 1.1);
+      PlotLine m = marker("", NAN, NAN, kDiamond, single ? series_color(0) : series_color(settings, i), 1.1);
       m.series = true;
       m.legend = single ? "" : s.name + ": overshoots";
       const auto& ms = *s.measures;

@@ -186,6 +186,7 @@ std::vector<Metric> case_metrics(const Prediction& p) {
       if (c.reference == "5.5") continue;  // stopping: never assessed (no astern model)
       const std::string pre = "imo_" + slug(c.name);
       add(pre + "_value", c.value);
+      add(pre + "_limit", c.limit);
       add(pre + "_pass", c.assessed() ? std::optional(c.passes() ? 1.0 : 0.0) : std::nullopt);
     }
     add("imo_all_pass", p.imo->assessment.passes() ? 1.0 : 0.0);

@@ -283,6 +283,7 @@ Study parse_study(std::string_view text, const std::string& name, const std::fil
   study.approach_speed = base_file.ship.approach_speed;
   study.fingerprint = fingerprint(text, base_text);
   toml::table base_table = toml::parse(base_text, base_name);
+  study.coefficient_scale = base_table["model"]["coefficient_scale"].value<double>().value_or(1.0);
 
   Context c;
   c.study_name = name;

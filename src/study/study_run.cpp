@@ -108,6 +108,7 @@ StudyResults run_study(const Study& study, const StudyRunOptions& options) {
   out.display = study.display;
   out.length = study.length;
   out.approach_speed = study.approach_speed;
+  out.coefficient_scale = study.coefficient_scale;
   out.seed = study.seed;
   out.sample_count = study.sample_count;
   out.sampling = study.sampling;

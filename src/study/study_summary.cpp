@@ -14,12 +14,14 @@
 #include "shipman/core/units.hpp"
 #include "shipman/io/names.hpp"
 #include "shipman/study/results.hpp"
+#include "study/toml_path.hpp"
 #include "study_text.hpp"
 
 namespace shipman {
 namespace {
 
 using study_text::csv_field;
+using study_detail::dimension_of;
 
 std::string number(double v) { return fmt::format("{}", v); }
 std::string number(const std::optional<double>& v) { return v ? number(*v) : std::string(); }
@@ -51,11 +53,6 @@ const StudyInput* find_input(const CaseResult& c, const std::string& key) {
   for (const auto& i : c.inputs)
     if (i.key == key) found = &i;  // the last one set wins, as in the case
   return found;
-}
-
-std::string input_cell(const StudyInput& i) {
-  if (i.value && i.unit.empty()) return number(*i.value);
-  return i.text;
 }
 
 bool ends_with(const std::string& s, std::string_view suffix) {
@@ -133,6 +130,64 @@ double percentile(const std::vector<double>& sorted, double q) {
   return sorted[i] + f * (sorted[i + 1] - sorted[i]);
 }
 
+std::string unit_suffix(std::string_view unit) {
+  std::string out;
+  for (std::size_t i = 0; i < unit.size(); ++i) {
+    const unsigned char ch = static_cast<unsigned char>(unit[i]);
+    if (unit[i] == '/') out += "_per_";
+    else if (unit[i] == '%') out += "percent";
+    else if (std::isalnum(ch)) out += unit[i];
+    else if (!out.empty() && out.back() != '_') out += '_';
+  }
+  while (!out.empty() && out.back() == '_') out.pop_back();
+  return out;
+}
+
+InputColumn input_column(const StudyResults& r, const std::string& key) {
+  InputColumn col;
+  col.key = key;
+  col.name = key;
+  bool all_numbers = true, any = false;
+  for (const auto& c : r.cases) {
+    const StudyInput* i = find_input(c, key);
+    if (!i) continue;
+    if (!any) col.unit = i->unit;
+    any = true;
+    if (!i->value) {
+      all_numbers = false;
+      continue;
+    }
+    // A quantity column in one unit: every value must be of the same kind.
+    if (i->unit.empty() != col.unit.empty()) all_numbers = false;
+    else if (!col.unit.empty() && i->unit != col.unit) {
+      const auto d = dimension_of(col.unit);
+      if (!d || dimension_of(i->unit) != d || !units::to_si(*d, i->unit)) all_numbers = false;
+    }
+  }
+  col.numeric = any && all_numbers;
+  if (!col.numeric) {
+    col.unit.clear();
+    return col;
+  }
+  if (!col.unit.empty()) {
+    col.name = key + "_" + unit_suffix(col.unit);
+  } else if (key.rfind("coefficients.", 0) == 0 && r.coefficient_scale != 1) {
+    col.scale = r.coefficient_scale;
+    col.name = fmt::format("{}_x{:g}", key, r.coefficient_scale);
+  }
+  return col;
+}
+
+std::optional<double> input_number(const StudyInput& i, const InputColumn& col) {
+  if (!col.numeric || !i.value) return std::nullopt;
+  if (col.unit.empty() || i.unit == col.unit) return *i.value;
+  const auto d = dimension_of(col.unit);
+  const auto from = d ? units::to_si(*d, i.unit) : std::nullopt;
+  const auto to = d ? units::to_si(*d, col.unit) : std::nullopt;
+  if (!from || !to) return std::nullopt;
+  return *i.value * *from / *to;
+}
+
 std::vector<MetricStatistics> study_statistics(const StudyResults& r) {
   std::vector<MetricStatistics> out;
   const CaseResult* nominal = nullptr;
@@ -174,15 +229,23 @@ std::vector<MetricStatistics> study_statistics(const StudyResults& r) {
 
 std::string summary_csv(const StudyResults& r) {
   const Columns cols = columns(r);
+  std::vector<InputColumn> inputs;
+  for (const auto& k : cols.inputs) inputs.push_back(input_column(r, k));
   std::string out = "index,name,role,status,message";
-  for (const auto& k : cols.inputs) out += "," + csv_field(k);
+  for (const auto& c : inputs) out += "," + csv_field(c.name);
   for (const auto& k : cols.metrics) out += "," + csv_field(k);
   out += "\n";
   for (const auto& c : r.cases) {
     out += fmt::format("{},{},{},{},{}", c.index, csv_field(c.name), case_role_name(c.role), c.status, csv_field(c.message));
-    for (const auto& k : cols.inputs) {
-      const StudyInput* i = find_input(c, k);
-      out += "," + (i ? csv_field(input_cell(*i)) : std::string());
+    for (const auto& col : inputs) {
+      const StudyInput* i = find_input(c, col.key);
+      if (!i) {
+        out += ",";
+      } else if (col.numeric) {
+        out += "," + number(*input_number(*i, col));
+      } else {
+        out += "," + csv_field(i->text);
+      }
     }
     for (const auto& k : cols.metrics) {
       const auto* m = find_metric(c, k);
@@ -350,6 +413,7 @@ nlohmann::ordered_json study_json(const StudyResults& r) {
   j["report_units"] = name_of(r.display);
   j["length_m"] = r.length;
   j["approach_speed_m_s"] = r.approach_speed;
+  j["coefficient_scale"] = r.coefficient_scale;
   j["seed"] = r.seed ? nlohmann::ordered_json(*r.seed) : nlohmann::ordered_json();
   j["sample_count"] = r.sample_count;
   j["sampling"] = r.sampling;
@@ -402,6 +466,7 @@ StudyResults study_results_from_json(const nlohmann::ordered_json& j, const std:
     r.display = parse_name<DisplayUnits>(j.at("report_units").get<std::string>()).value_or(DisplayUnits{});
     r.length = j.at("length_m").get<double>();
     r.approach_speed = j.at("approach_speed_m_s").get<double>();
+    r.coefficient_scale = j.value("coefficient_scale", 1.0);
     if (!j.at("seed").is_null()) r.seed = j.at("seed").get<std::uint64_t>();
     r.sample_count = j.at("sample_count").get<std::size_t>();
     r.sampling = j.at("sampling").get<std::vector<std::string>>();

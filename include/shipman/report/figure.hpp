@@ -26,6 +26,13 @@ inline constexpr int kReferenceColor = 10;   ///< palette index of reference lin
 inline constexpr int kAnnotationColor = 11;  ///< palette index of annotations
 /// Palette index of series i: kSeriesColor0 + i % kSeriesColors.
 int series_color(std::size_t i);
+/// After the fixed colours, a continuous colour scale of kScaleColors steps (viridis,
+/// perceptually uniform and readable by colour-blind readers; its palest end left out so
+/// that every step shows on white): for colouring series by a value.
+inline constexpr int kScaleColor0 = 12;
+inline constexpr int kScaleColors = 64;
+/// Palette index of the scale at t in [0, 1] (clamped).
+int scale_color(double t);
 /// "#0072b2": the palette colour as CSS/SVG writes it.
 std::string color_hex(int palette_index);
 
@@ -55,8 +62,16 @@ struct PlotText {
   bool vertical = false; ///< written upwards (rotated 90 deg counter-clockwise)
 };
 
-/// Where the legend goes.
-enum class LegendPlace { TopRight, TopLeft, BottomRight, BottomLeft, Below };
+/// Where the legend goes. `Right`: outside the axes, to their right (the axes narrow to
+/// make room), for legends too long to sit on the data.
+enum class LegendPlace { TopRight, TopLeft, BottomRight, BottomLeft, Below, Right };
+
+/// A colour bar right of the axes: the colour scale (scale_color) from `min` (t = 0) to
+/// `max` (t = 1), labelled, for series coloured by a value.
+struct ColorBar {
+  std::string label;  ///< with its unit: "steering.rate [deg/s]"
+  double min = 0, max = 1;
+};
 
 /// A single-panel figure.
 struct Figure {
@@ -72,6 +87,7 @@ struct Figure {
   std::vector<PlotLine> lines;
   std::vector<PlotText> texts;
   LegendPlace legend = LegendPlace::TopRight;
+  std::optional<ColorBar> color_bar;  ///< drawn right of the axes (and of a `Right` legend)
 
   /// The data series (lines with `series` set), in drawing order.
   std::vector<const PlotLine*> series() const;
@@ -86,6 +102,12 @@ struct PlotSettings {
   double outline_interval = 0;    ///< [s] between ship outlines on a track; 0: chosen so
                                   ///< that about 10 outlines show
   int png_width = 1800;           ///< PNG size [px]; its height is width * Figure::aspect
+  /// Palette index of each series of an overlay, in the order given; series beyond the
+  /// list (or all, when it is empty) take series_color(i).
+  std::vector<int> series_colors;
 };
+
+/// The colour of series i under `settings` (settings.series_colors, else series_color(i)).
+int series_color(const PlotSettings& settings, std::size_t i);
 
 }  // namespace shipman

@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -67,6 +68,7 @@ struct StudyResults {
   std::string title, description, file, base_file, ship_title, kind, fingerprint;
   DisplayUnits display;
   double length = 0, approach_speed = 0;
+  double coefficient_scale = 1;  ///< the base file's model.coefficient_scale
   std::optional<std::uint64_t> seed;
   std::size_t sample_count = 0;
   std::vector<std::string> sampling;
@@ -119,8 +121,27 @@ std::vector<MetricStatistics> study_statistics(const StudyResults& results);
 /// (position q (n - 1), as NumPy's default).
 double percentile(const std::vector<double>& sorted, double q);
 
+/// A column of summary.csv for one input key. `numeric` when every case that sets the key
+/// sets a number (a quantity in units of one kind, or a plain number): the column is then
+/// named with the unit ("steering.rate_deg_per_s"; a coefficient in the file's scale
+/// "coefficients.NRDOT_x1e-05") and holds the values in `unit`. Otherwise the values are
+/// text, as written ("diesel", true), under the bare key.
+struct InputColumn {
+  std::string key;          ///< the ship-file key
+  std::string name;         ///< the column name
+  bool numeric = false;
+  std::string unit;         ///< the unit of a quantity column (the first case's); "" otherwise
+  double scale = 1;         ///< coefficients: the file's coefficient_scale (the value x scale is the coefficient)
+};
+InputColumn input_column(const StudyResults& results, const std::string& key);
+/// The value of `input` in the column's unit; empty when the column is not numeric.
+std::optional<double> input_number(const StudyInput& input, const InputColumn& column);
+/// "deg/s" -> "deg_per_s", "kn" -> "kn", "%" -> "percent": a unit as part of a name.
+std::string unit_suffix(std::string_view unit);
+
 /// summary.csv: one row per case (index, name, role, status, message, every varied input,
-/// every metric); numbers in shortest round-trip form, empty when not measured.
+/// every metric); numbers in shortest round-trip form, empty when not measured; input
+/// columns as `input_column` says.
 std::string summary_csv(const StudyResults& results);
 /// statistics.csv: one row per metric (Monte-Carlo only).
 std::string statistics_csv(const StudyResults& results);

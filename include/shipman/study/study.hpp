@@ -59,7 +59,7 @@ struct StudyCase {
 /// What a study writes besides the summary (docs/study.md, [output]).
 struct StudyOutputSettings {
   bool histories = true;             ///< time histories in each case's results.json
-  std::vector<std::string> plots{"svg"};  ///< plot formats: "svg", "png", "pdf"; empty: none
+  std::vector<std::string> plots{"svg", "png", "pdf"};  ///< plot formats; empty: none
   std::vector<std::string> histograms;    ///< Monte-Carlo: metrics to draw histograms of
   std::size_t overlay_limit = 24;    ///< overlay plots only for studies with at most this many cases
 };
@@ -75,6 +75,8 @@ struct Study {
   DisplayUnits display;       ///< the base ship's report units
   double length = 0;          ///< the base ship's L [m]
   double approach_speed = 0;  ///< the base ship's u0 [m/s]
+  /// The base file's model.coefficient_scale: coefficient inputs are numbers in it.
+  double coefficient_scale = 1;
   std::string kind;           ///< "base", "cases", "grid", "cases x grid", "monte_carlo"
   std::optional<std::uint64_t> seed;  ///< Monte-Carlo
   std::size_t sample_count = 0;       ///< Monte-Carlo samples (cases = samples + 1 nominal)
