@@ -107,6 +107,10 @@ target_compile_definitions(shipman_study_tests PRIVATE
   SHIPMAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SHIPMAN_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden/data")
 gtest_discover_tests(shipman_study_tests DISCOVERY_TIMEOUT 60)
+add_executable(shipman_study_plot_tests study/test_study_plots.cpp)
+target_link_libraries(shipman_study_plot_tests PRIVATE shipman::plots GTest::gtest_main shipman_warnings)
+target_compile_definitions(shipman_study_plot_tests PRIVATE SHIPMAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(shipman_study_plot_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX study.)
 shipman_cli_test(study_help 0 "--shard" ${SHIPMAN_EXE} study --help)
 shipman_cli_test(merge_help 0 "same study" ${SHIPMAN_EXE} merge --help)
 shipman_cli_test(study_list 0 "OK: .*3 cases \\(cases\\)" ${SHIPMAN_EXE} study ${PROJECT_SOURCE_DIR}/examples/power_plant/study.toml -o unused --list)

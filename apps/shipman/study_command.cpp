@@ -117,7 +117,7 @@ StudyCommands::StudyCommands(CLI::App& app) {
       "The study file (TOML, docs/study.md) names a base ship file, the maneuvers, and the cases:\n"
       "[[case]] tables overriding ship-file keys, [[grid]] axes, or [monte_carlo] with a count, a\n"
       "seed and distributions. Every case is validated before any runs. DIR receives study.json,\n"
-      "summary.csv, report.txt, statistics.csv (Monte-Carlo), plots/ and cases/NNNN_NAME/results.json.\n"
+      "summary.csv, report.txt, report.html, statistics.csv (Monte-Carlo), plots/ and cases/NNNN_NAME/results.json.\n"
       "Results do not depend on --jobs. With --shard I/N only the cases with index % N == I run and\n"
       "DIR receives study.json and cases/; `shipman merge` then writes the summary.\n"
       "Exit codes: 0 ok, 1 bad input, 2 bad usage, 3 cannot write output, 4 some case failed.");
@@ -125,7 +125,7 @@ StudyCommands::StudyCommands(CLI::App& app) {
   study_->add_option("-o,--output", output_dir_, "Output directory (required unless --list)");
   study_->add_option("-j,--jobs", jobs_, "Worker threads (default: the machine's cores)")->check(CLI::Range(1u, 4096u));
   study_->add_option("--shard", shard_, "Run only shard I of N (cases with index % N == I), e.g. 0/4");
-  study_->add_option("--plots", plots_, "Plot formats, comma-separated: svg,png,pdf (default: the study's [output] plots)");
+  study_->add_option("--plots", plots_, "Plot formats, comma-separated: svg,png,pdf (default: the study's [output] plots, else all three)");
   study_->add_flag("--no-plots", no_plots_, "Do not draw plots");
   study_->add_option("--progress", progress_, "bar, lines or none (default: bar on a terminal, lines otherwise)")
       ->check(CLI::IsMember({"bar", "lines", "none"}));
@@ -137,13 +137,13 @@ StudyCommands::StudyCommands(CLI::App& app) {
       "Each DIR is the output of `shipman study ... --shard I/N` (its study.json). The merge checks\n"
       "that they come from the same study and together hold every case once, then writes\n"
       "study.json, summary.csv, report.txt and statistics.csv (Monte-Carlo) to OUT: the same files\n"
-      "as a single run. Overlay plots need the trajectories and are drawn only by a single run;\n"
-      "Monte-Carlo histograms are drawn by the merge too. Each case's results.json stays in its\n"
-      "shard's DIR/cases/ (study.json names it).");
+      "as a single run, and report.html with the plots of the measures against the inputs and the\n"
+      "Monte-Carlo histograms (the overlays need the trajectories: a single run draws them).\n"
+      "Each case's results.json stays in its shard's DIR/cases/ (study.json names it).");
   merge_->add_option("dirs", merge_dirs_, "Output directories of the shards")->required()->check(CLI::ExistingDirectory);
   merge_->add_option("-o,--output", merge_output_, "Directory for the merged summary")->required();
-  merge_->add_option("--plots", plots_, "Histogram formats, comma-separated: svg,png,pdf (default: svg)");
-  merge_->add_flag("--no-plots", no_plots_, "Do not draw histograms");
+  merge_->add_option("--plots", plots_, "Plot formats, comma-separated: svg,png,pdf (default: all three)");
+  merge_->add_flag("--no-plots", no_plots_, "Do not draw plots");
   merge_->add_flag("-q,--quiet", quiet_, "Do not list the files written");
 }
 
@@ -229,7 +229,7 @@ int StudyCommands::run_merge() const {
   const StudyResults merged = merge_study_results(shards);
   const auto written = write_study_summary(merged, merge_output_);
   const std::vector<std::string> formats = no_plots_ ? std::vector<std::string>{}
-                                           : plots_.empty() ? std::vector<std::string>{"svg"}
+                                           : plots_.empty() ? std::vector<std::string>{"svg", "png", "pdf"}
                                                             : split_formats(plots_);
   print_plots(write_study_plots(merged, merge_output_, formats), quiet_);
   if (!quiet_) {

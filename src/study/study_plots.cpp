@@ -138,10 +138,11 @@ std::vector<std::string> response_metrics(const StudyResults& r, const std::vect
   std::vector<std::string> out;
   std::string turn;
   for (const auto& m : all)
-    if (m.rfind("turn_", 0) == 0 && ends_with(m, "_advance_90_m")) {
-      const std::string pre = m.substr(0, m.size() - std::string("_advance_90_m").size());
-      if (turn.empty() || pre == "turn_+35") turn = pre;
-    }
+    for (const std::string suffix : {"_advance_90_m", "_tactical_diameter_m"})
+      if (m.rfind("turn_", 0) == 0 && ends_with(m, suffix)) {
+        const std::string pre = m.substr(0, m.size() - suffix.size());
+        if (turn.empty() || pre == "turn_+35") turn = pre;
+      }
   if (!turn.empty())
     for (const char* suffix : {"_advance_90_m", "_tactical_diameter_m", "_steady_radius_m", "_steady_speed_kn"})
       if (has(turn + suffix)) out.push_back(turn + suffix);
@@ -256,6 +257,7 @@ std::optional<Figure> response_figure(const StudyResults& r, const std::vector<S
       l.color = colour;
       l.style = 2;
       l.width = 2.2;
+      l.series = true;
       if (first) l.legend = imo_limit_legend(metric);
       first = false;
       for (double y : l.y) ys.add(y);
@@ -609,7 +611,9 @@ std::string study_html_report(const StudyResults& r, const std::vector<HtmlPlot>
   line("<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">");
   line("<meta name=\"generator\" content=\"shipman\">");
   line("<title>" + esc(r.title) + " — shipman study</title>");
-  line("<style>" + H::style() + "</style>");
+  line("<style>" + H::style() +
+       "table.cases td:nth-child(2), table.cases td:nth-child(3) { text-align: left; white-space: nowrap; }\n"
+       "table.cases { font-size: 0.9em; }\n</style>");
   line("</head><body>");
   line("<header><h1>" + esc(r.title) + "</h1>");
   if (!r.description.empty()) line("<p class=\"meta\">" + esc(r.description) + "</p>");
@@ -647,8 +651,12 @@ std::string study_html_report(const StudyResults& r, const std::vector<HtmlPlot>
     head.push_back(H::th(col.key, unit));
   }
   for (const auto& m : measures) {
+    // "turn_+35_tactical_diameter_m" -> "turn +35 tactical diameter" over its unit.
     const auto d = study_text::display_of(m, r.display);
-    head.push_back(H::th(m, d.unit));
+    std::string name = metric_label(m, r.display);
+    if (const auto bracket = name.find(" ["); bracket != std::string::npos) name.resize(bracket);
+    std::replace(name.begin(), name.end(), '_', ' ');
+    head.push_back(H::th(name, d.unit));
   }
   if (imo) head.push_back(H::th("IMO verdict"));
   std::vector<std::vector<std::string>> rows;

@@ -2,7 +2,8 @@
 # Usage: cli_study.sh SHIPMAN STUDY
 # `shipman study` as a user runs it: --jobs 1 and --jobs 2 write identical files; three
 # shards merged give exactly the single run's summary; progress lines without a terminal;
-# no temporary file left; merging an incomplete set of shards is refused.
+# no temporary file left; merging an incomplete set of shards is refused; the merge draws the
+# measures against the inputs and report.html; summary.csv holds numbers.
 set -u
 exe=$1; study=$2
 dir=$(mktemp -d); trap 'rm -rf "$dir"' EXIT
@@ -23,10 +24,19 @@ for i in 0 1 2; do
   "$exe" study "$study" -o "$dir/s$i" --shard "$i/3" -q || fail "shard $i/3 exited $?"
   [ -e "$dir/s$i/summary.csv" ] && fail "a shard wrote summary.csv"
 done
-"$exe" merge "$dir/s2" "$dir/s0" "$dir/s1" -o "$dir/merged" -q || fail "merge exited $?"
+"$exe" merge "$dir/s2" "$dir/s0" "$dir/s1" -o "$dir/merged" -q --plots svg,png || fail "merge exited $?"
 for f in summary.csv statistics.csv report.txt; do
   cmp -s "$dir/j1/$f" "$dir/merged/$f" || fail "merged $f differs from the single run's"
 done
+# The merge draws the measures against the inputs and report.html (issue 11, item 12).
+[ -s "$dir/merged/report.html" ] || fail "the merge wrote no report.html"
+ls "$dir/merged/plots/input_steering.rate__turn_+35_tactical_diameter_m.png" >/dev/null 2>&1 ||
+  fail "the merge drew no tactical diameter against steering.rate: $(ls "$dir/merged/plots" 2>&1 | head -5)"
+grep -q 'data:image/png;base64,' "$dir/merged/report.html" || fail "report.html inlines no plot"
+# summary.csv: numbers, with the unit in the column name.
+head -1 "$dir/j1/summary.csv" | grep -q ',steering.rate_deg_per_s' || fail "no steering.rate_deg_per_s column: $(head -1 "$dir/j1/summary.csv")"
+head -1 "$dir/j1/summary.csv" | grep -q ',coefficients.YV_x1e-05' || fail "no coefficients.YV_x1e-05 column"
+grep -q 'deg/s' "$dir/j1/summary.csv" && fail "summary.csv holds a unit string"
 
 out=$("$exe" merge "$dir/s0" "$dir/s1" -o "$dir/incomplete" 2>&1); code=$?
 [ "$code" -eq 1 ] || fail "incomplete merge: expected exit 1, got $code"

@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <regex>
+#include <sstream>
+#include <utility>
 #include <string>
 
 #include "shipman/core/errors.hpp"
@@ -496,6 +498,86 @@ TEST(StudyMetrics, StatisticsOverSamplesAndImoShares) {
   EXPECT_EQ(find("n0_rpm").sd, 0);  // the X fit does not depend on Y and N
   const std::string csv = statistics_csv(r);
   EXPECT_EQ(csv.substr(0, csv.find('\n')), "metric,n,nominal,mean,sd,p5,p50,p95,min,max");
+}
+
+
+// ---------------------------------------------------------------------------------------
+// summary.csv: numbers with the unit in the column name (issue 11, item 12).
+
+/// The cells of one CSV line (no quoted commas in these tests' cells but the names).
+std::vector<std::string> csv_cells(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cell;
+  bool quoted = false;
+  for (char ch : line) {
+    if (ch == '"') quoted = !quoted;
+    else if (ch == ',' && !quoted) out.push_back(std::exchange(cell, {}));
+    else cell += ch;
+  }
+  out.push_back(cell);
+  return out;
+}
+
+TEST(StudySummary, InputColumnsAreNumbersWithTheUnitInTheirName) {
+  StudyResults r;
+  r.kind = "cases";
+  r.coefficient_scale = 1e-5;
+  r.total_cases = 3;
+  auto input = [](std::string key, std::string text, std::optional<double> value, std::string unit) {
+    return StudyInput{std::move(key), std::move(text), value, std::move(unit)};
+  };
+  CaseResult a, b, c;
+  a.index = 0, b.index = 1, c.index = 2;
+  a.name = "a", b.name = "b", c.name = "c";
+  a.status = b.status = c.status = "ok";
+  a.inputs = {input("approach.speed", "12 kn", 12, "kn"), input("coefficients.NRDOT", "92.7", 92.7, ""),
+              input("power_plant.law", "\"diesel\"", std::nullopt, "")};
+  b.inputs = {input("approach.speed", "6 m/s", 6, "m/s"), input("coefficients.NRDOT", "73.1", 73.1, ""),
+              input("power_plant.law", "\"turbine\"", std::nullopt, "")};
+  c.inputs = {input("steering.rate", "2.5 deg/s", 2.5, "deg/s")};
+  r.cases = {a, b, c};
+  const std::string csv = summary_csv(r);
+  std::istringstream lines(csv);
+  std::string head, row0, row1, row2;
+  std::getline(lines, head), std::getline(lines, row0), std::getline(lines, row1), std::getline(lines, row2);
+  EXPECT_EQ(head, "index,name,role,status,message,approach.speed_kn,coefficients.NRDOT_x1e-05,power_plant.law,steering.rate_deg_per_s");
+  const auto c0 = csv_cells(row0), c1 = csv_cells(row1), c2 = csv_cells(row2);
+  ASSERT_EQ(c0.size(), 9u);
+  EXPECT_EQ(c0[5], "12");
+  EXPECT_EQ(c0[6], "92.7");
+  EXPECT_EQ(c0[7], "diesel");  // text stays text (csv_field unquotes nothing here: the quotes are TOML's)
+  // 6 m/s in the knots column: converted, a number.
+  EXPECT_NEAR(std::stod(c1[5]), 6 / units::kKnot, 1e-12);
+  EXPECT_EQ(c1[6], "73.1");
+  EXPECT_EQ(c2[5], "");  // not set by the case
+  EXPECT_EQ(c2[8], "2.5");
+  for (const auto& cells : {c0, c1, c2})
+    for (std::size_t k : {5u, 6u, 8u})
+      EXPECT_EQ(cells[k].find(' '), std::string::npos) << "a number column holds \"" << cells[k] << "\"";
+  // A column mixing numbers and text is text.
+  r.cases[1].inputs[0] = input("approach.speed", "\"fast\"", std::nullopt, "");
+  EXPECT_FALSE(input_column(r, "approach.speed").numeric);
+  EXPECT_EQ(input_column(r, "approach.speed").name, "approach.speed");
+  EXPECT_EQ(unit_suffix("deg/s"), "deg_per_s");
+  EXPECT_EQ(unit_suffix("%"), "percent");
+  EXPECT_EQ(unit_suffix("kn"), "kn");
+}
+
+TEST(StudySummary, GridOverAQuantityAndACoefficientGivesNumberColumns) {
+  const Study s = study_from(std::string(kQuickManeuvers) +
+                             "[[grid]]\nkey = \"steering.rate\"\nstart = 2.0\nstop = 3.0\nstep = 1.0\n"
+                             "[[grid]]\nkey = \"coefficients.NRDOT\"\nvalues = [73.1, 92.7]\n");
+  EXPECT_DOUBLE_EQ(s.coefficient_scale, 1e-5);  // the MARINER file's model.coefficient_scale
+  StudyResults r;
+  r.kind = s.kind;
+  r.coefficient_scale = s.coefficient_scale;
+  for (const auto& c : s.cases) r.cases.push_back(CaseResult{c.index, c.name, c.role, "ok", "", c.inputs, {}, "", nullptr});
+  r.total_cases = r.cases.size();
+  const std::string csv = summary_csv(r);
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "index,name,role,status,message,steering.rate_deg_per_s,coefficients.NRDOT_x1e-05");
+  EXPECT_NE(csv.find(",grid,ok,,3,92.7\n"), std::string::npos) << csv;
+  // study.json keeps the scale, so that a merge names the columns alike.
+  EXPECT_DOUBLE_EQ(study_results_from_json(study_json(r), "x").coefficient_scale, 1e-5);
 }
 
 }  // namespace
