@@ -33,6 +33,7 @@ PredictionOptions classic_1965_options() {
   o.integrator.kind = IntegratorKind::Classic;
   o.integrator.classic_step = 1.0;
   o.initial_rudder = InitialRudder::Neutral;  // computed, -N0/ND = 1.156 deg for the MARINER
+  o.initial_condition = InitialCondition::NeutralRudder;  // the 1965 start: v = r = 0
   o.events = EventLocation::FirstSample;
   o.printed_distances = PrintedDistances::Truncated;
   return o;
@@ -68,18 +69,35 @@ Prediction predict(const ShipData& ship, const PredictionSpec& spec,
   }
   const AbkowitzModel model = prediction_model(p);
   const double neutral = model.neutral_rudder();
-  p.initial_rudder = options.initial_rudder == InitialRudder::NeutralRounded
-                         ? units::rad(std::round(units::deg(neutral) * 10) / 10)
-                         : neutral;
+  // The start (docs/model.md section 8.3): the ship file's choice, else the options'.
+  // Asking for the rounded neutral angle asks for the neutral start.
+  p.initial_condition = ship.initial_condition.value_or(
+      options.initial_rudder == InitialRudder::NeutralRounded ? InitialCondition::NeutralRudder
+                                                              : options.initial_condition);
   p.initial_state = State{u0, 0, 0, 0, 0, 0};
-  if (ship.initial_condition == InitialCondition::StraightEquilibrium) {
-    const auto eq = model.straight_equilibrium();
-    if (!eq)
+  if (p.initial_condition == InitialCondition::StraightEquilibrium) {
+    if (const auto eq = model.straight_equilibrium()) {
+      p.initial_state.v = eq->first;
+      p.initial_rudder = eq->second;
+      if (options.initial_rudder == InitialRudder::NeutralRounded)
+        p.warnings.push_back(
+            "--initial-rudder rounded is ignored: the ship file's [model] initial_condition = "
+            "\"straight_equilibrium\" solves the starting rudder angle");
+    } else if (ship.initial_condition) {
       throw InputError({{source_file, 0, "model.initial_condition",
                          "no straight-course equilibrium (f2 = f3 = 0 at r = 0) found; use \"neutral_rudder\""}});
-    p.initial_state.v = eq->first;
-    p.initial_rudder = eq->second;
+    } else {
+      p.initial_condition = InitialCondition::NeutralRudder;
+      p.warnings.push_back(
+          "no straight-course equilibrium (f2 = f3 = 0 at r = 0) found: the maneuvers start from the "
+          "neutral rudder angle with v = 0 instead (set [model] initial_condition = \"neutral_rudder\" "
+          "to choose that start)");
+    }
   }
+  if (p.initial_condition == InitialCondition::NeutralRudder)
+    p.initial_rudder = options.initial_rudder == InitialRudder::NeutralRounded
+                           ? units::rad(std::round(units::deg(neutral) * 10) / 10)
+                           : neutral;
   p.stability = linear_stability(p.coefficients, L, u0, neutral);
   if (p.stability.C <= 0)
     p.warnings.push_back(fmt::format(
@@ -87,7 +105,7 @@ Prediction predict(const ShipData& ship, const PredictionSpec& spec,
         "unstable on a straight course; expect a spiral loop",
         p.stability.C));
   if (std::abs(p.initial_rudder) > units::rad(5.0))
-    p.warnings.push_back(fmt::format("the neutral rudder angle is {:.2f} deg (above 5 deg)",
+    p.warnings.push_back(fmt::format("the initial rudder angle is {:.2f} deg (above 5 deg)",
                                      units::deg(p.initial_rudder)));
 
   ManeuverContext ctx;
@@ -169,10 +187,10 @@ Prediction predict(const ShipData& ship, const PredictionSpec& spec,
     if (p.spiral) scan(p.spiral->run.trajectory, "the spiral");
     if (p.imo)
       for (const auto& z : p.imo->zigzags) scan(z.run.trajectory, "an IMO zig-zag");
-    const double table_low = ship.propulsion->speeds.front();
+    const double table_low = p.xfit->rows.front().speed;  // the lowest speed the fit used
     if (lowest < table_low)
       p.warnings.push_back(fmt::format(
-          "{} slows to u = {:.2f} kn, below the lowest EHP speed {:.2f} kn: the fitted X "
+          "{} slows to u = {:.2f} kn, below the lowest EHP speed of the X fit {:.2f} kn: the fitted X "
           "coefficients are extrapolated there",
           where, lowest / units::kKnot, table_low / units::kKnot));
   }

@@ -10,6 +10,7 @@ add_executable(shipman_tests
   unit/test_output_files.cpp
   unit/test_output_set.cpp
   unit/test_validate.cpp
+  unit/test_xfit_speeds.cpp
   golden/test_xfit.cpp
   golden/test_stability.cpp
   golden/test_turning.cpp
@@ -72,7 +73,7 @@ foreach(case_regex
     "non_finite|non_finite.toml:89: coefficients.NV: expected a finite number"
     "ehp_not_increasing|ehp_not_increasing.toml:38: resistance.speed\\[2\\]: values must be strictly increasing"
     "few_ehp_points|few_ehp_points.toml:38: resistance.speed: the cubic fit .* needs at least 4 speeds"
-    "propeller_range|propeller_range.toml:42: open_water.J: at 7.00 kn .* no operating point inside the open-water table"
+    "propeller_range|propeller_range.toml:42: open_water.J: the X fit needs at least 4 speeds of the EHP table with a propeller operating point, found 3: at 7.00, 8.00, .* kn the power-plant law .* no operating point inside the open-water table"
     "negative_length|negative_length.toml:11: particulars.length_between_perpendiculars: must be positive, found \"-528.0 ft\""
     "missing_unit|missing_unit.toml:11: particulars.length_between_perpendiculars: .*the unit is missing"
     "unknown_unit|unknown_unit.toml:23: propeller.diameter: unknown length unit \"yd\""

@@ -312,8 +312,9 @@ int main(int argc, char** argv) {
   predict_cmd->add_option("--interpolation", a.interpolation, "Open-water curve reading for the X fit")
       ->check(CLI::IsMember(shipman::names_of<shipman::Interpolation>()));
   predict_cmd->add_option("--initial-rudder", a.initial_rudder,
-                          "exact (default): the computed neutral angle; rounded: that angle rounded to 0.1 deg, "
-                          "as the 1965 report printed it")
+                          "The neutral-rudder start (--classic): exact (default), the computed neutral angle; "
+                          "rounded, that angle rounded to 0.1 deg as the 1965 report printed it (this start "
+                          "in any mode)")
       ->check(CLI::IsMember(shipman::names_of<shipman::InitialRudder>()));
   predict_cmd->add_option("--printed-distances", a.printed_distances,
                           "Page-4 distances in the reports: rounded (default) or truncated toward zero as XPMC "

@@ -53,14 +53,19 @@ enum class PrintedDistances {
 struct PredictionOptions {
   IntegratorOptions integrator;
   Interpolation interpolation = Interpolation::QuarticInJ2;
-  InitialRudder initial_rudder = InitialRudder::Neutral;
+  InitialRudder initial_rudder = InitialRudder::Neutral;  ///< for the NeutralRudder start
+  /// The start when the ship file does not name one (docs/model.md section 8.3): the
+  /// straight-course equilibrium; classic_1965_options() sets the 1965 neutral start.
+  /// `InitialRudder::NeutralRounded` asks for the neutral start too.
+  InitialCondition initial_condition = InitialCondition::StraightEquilibrium;
   EventLocation events = EventLocation::Interpolated;  ///< how page-4 events are dated
   PrintedDistances printed_distances = PrintedDistances::Rounded;  ///< report style of page 4
 };
 
 /// The options that reproduce the 1965 program: the classic integrator with dt = 1 s,
-/// events at the first step reached, the rudder starting at the computed neutral angle
-/// (docs/model.md section 8), and page-4 distances truncated as XPMC printed them.
+/// events at the first step reached, the 1965 start (v = r = 0, the rudder at the computed
+/// neutral angle, docs/model.md section 8.3), and page-4 distances truncated as XPMC
+/// printed them.
 PredictionOptions classic_1965_options();
 
 struct TurningResult {
@@ -99,7 +104,9 @@ struct Prediction {
   std::optional<XFitResult> xfit;  ///< present when the X coefficients were fitted
   Coefficients coefficients;       ///< as used (fitted X0..XUUU in place)
   Stability stability;
-  double initial_rudder = 0;       ///< rudder angle the runs start from [rad]
+  /// The start the runs used: the ship file's `[model] initial_condition`, else the options'.
+  InitialCondition initial_condition = InitialCondition::StraightEquilibrium;
+  double initial_rudder = 0;       ///< rudder angle the runs start from, and pull-outs return to [rad]
   State initial_state;             ///< the straight course the runs start from
   std::vector<TurningResult> turning_parameters;  ///< +a, -a, +b, -b, ...
   std::vector<TurningResult> turning_circles;

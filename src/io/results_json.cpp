@@ -139,7 +139,7 @@ ordered_json results_json(const Prediction& p) {
     o["open_water_interpolation"] = name_of(p.options.interpolation);
     o["events"] = name_of(p.options.events);
     o["printed_distances"] = name_of(p.options.printed_distances);
-    o["initial_condition"] = name_of(p.ship.initial_condition);
+    o["initial_condition"] = name_of(p.initial_condition);
     o["initial_rudder_deg"] = number(deg(p.initial_rudder));
     o["initial_drift_deg"] = number(deg(p.initial_state.drift()));
     o["steering_model"] = name_of(p.ship.steering.model);

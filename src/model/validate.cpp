@@ -73,8 +73,13 @@ void validate_propulsion(Problems& P, const ShipData& ship, const WrittenAs& w) 
   const double u0 = ship.approach_speed;
   if (u0 > 0 && !speeds.empty() && (u0 < speeds.front() * (1 - 1e-9) || u0 > speeds.back() * (1 + 1e-9))) {
     const std::string unit = w.ehp_speed_unit.empty() ? "m/s" : w.ehp_speed_unit;
-    P.add("resistance.speed", fmt::format("the EHP table ({:.4g} to {:.4g} {}) must include the approach speed {:.4g} {}",
-                                          speeds.front() / sf, speeds.back() / sf, unit, u0 / sf, unit));
+    P.add("resistance.speed",
+          fmt::format("the EHP table ({:.4g} to {:.4g} {}) must include the approach speed {:.4g} {}; extend the "
+                      "table {} to {:.4g} {} (the X fit needs the resistance at the approach speed), or remove "
+                      "[resistance], [open_water] and [power_plant] and give X0, XU, XUU and XUUU in [coefficients] "
+                      "(docs/ship-file.md section 4)",
+                      speeds.front() / sf, speeds.back() / sf, unit, u0 / sf, unit, u0 > speeds.back() ? "up" : "down",
+                      u0 / sf, unit));
   }
   // The open-water curves.
   const auto& ow = prop.open_water;

@@ -366,6 +366,8 @@ std::string html_report(const Prediction& p, const std::vector<HtmlPlot>& plots)
     st.push_back({"slope of the r–δ curve at δ = 0", num(s.r_delta_slope, 4), "(deg/s)/deg"});
     st.push_back({"neutral rudder angle", num(deg(s.neutral_rudder), 2), "deg"});
     st.push_back({"initial rudder angle of all maneuvers", num(deg(p.initial_rudder), 2), "deg"});
+    if (p.initial_condition == InitialCondition::StraightEquilibrium)
+      st.push_back({"initial drift angle (straight-course equilibrium)", num(deg(p.initial_state.drift()), 3), "deg"});
     page.table({th("stability"), th("value"), th("unit")}, st, "kv", "Stability roots (time in L/u₀)");
     page.end_row();
     page.line("</section>");
@@ -473,8 +475,16 @@ std::string html_report(const Prediction& p, const std::vector<HtmlPlot>& plots)
   // Pull-outs.
   if (!p.pull_outs.empty()) {
     page.line("<section id=\"pull_out\"><h2>Pull-out tests</h2>");
-    page.line("<p class=\"note\">Steady turn, then the rudder back to its initial angle: a directionally stable ship "
-              "settles to the same yaw rate after a turn to either side.</p>");
+    if (p.initial_condition == InitialCondition::StraightEquilibrium)
+      page.line(fmt::format("<p class=\"note\">Steady turn, then the rudder back to the straight-course angle {} deg: "
+                            "a directionally stable ship settles to zero yaw rate after a turn to either side.</p>",
+                            num(deg(p.initial_rudder), 2)));
+    else
+      page.line(fmt::format("<p class=\"note\">Steady turn, then the rudder back to the initial angle {} deg (the "
+                            "1965 neutral angle, v = 0): a directionally stable ship settles to the same yaw rate after "
+                            "a turn to either side, not zero, as that start is not a straight-course equilibrium of "
+                            "the nonlinear model.</p>",
+                            num(deg(p.initial_rudder), 2)));
     std::vector<std::vector<std::string>> rows;
     for (const PullOutResult& r : p.pull_outs) {
       const double end = r.run.trajectory.empty() ? r.run.t_release : r.run.trajectory.back().t;

@@ -319,6 +319,9 @@ std::string text_report(const Prediction& p) {
   pages.line(fmt::format("SLOPE OF R-D CURVE = {:.4f} (DEG/SEC)/DEG", s.r_delta_slope));
   pages.line(fmt::format("NEUTRAL RUDDER ANGLE = {:.2f} DEG  (INITIAL RUDDER ANGLE OF ALL MANEUVERS {:.2f} DEG)",
                          deg(s.neutral_rudder), deg(p.initial_rudder)));
+  if (p.initial_condition == InitialCondition::StraightEquilibrium)
+    pages.line(fmt::format("(THE MANEUVERS START FROM THE STRAIGHT-COURSE EQUILIBRIUM: RUDDER {:.2f} DEG, DRIFT {:.3f} DEG)",
+                           deg(p.initial_rudder), deg(p.initial_state.drift())));
 
   // PAGE 4
   if (!p.turning_parameters.empty()) {
@@ -419,8 +422,16 @@ std::string text_report(const Prediction& p) {
   if (!p.pull_outs.empty()) {
     contents.emplace_back("PULL-OUT TESTS", pages.begin("pull-out"));
     pages.line("PULL-OUT TESTS");
-    pages.line("(STEADY TURN, THEN RUDDER BACK TO THE INITIAL ANGLE. A STABLE SHIP SETTLES TO THE SAME RESIDUAL RATE");
-    pages.line(" FROM BOTH SIDES - ZERO WHEN THE INITIAL RUDDER HOLDS A STRAIGHT COURSE; AN UNSTABLE ONE KEEPS TURNING)");
+    if (p.initial_condition == InitialCondition::StraightEquilibrium) {
+      pages.line(fmt::format("(STEADY TURN, THEN RUDDER BACK TO THE STRAIGHT-COURSE ANGLE {:.2f} DEG. A STABLE SHIP SETTLES",
+                             deg(p.initial_rudder)));
+      pages.line(" TO ZERO YAW RATE FROM BOTH SIDES; AN UNSTABLE ONE KEEPS TURNING, EACH SIDE ITS OWN WAY)");
+    } else {
+      pages.line(fmt::format("(STEADY TURN, THEN RUDDER BACK TO THE INITIAL ANGLE {:.2f} DEG. A STABLE SHIP SETTLES TO THE",
+                             deg(p.initial_rudder)));
+      pages.line(" SAME RESIDUAL RATE FROM BOTH SIDES; NOT ZERO, AS THE NEUTRAL ANGLE WITH V = 0 IS NOT A STRAIGHT-COURSE");
+      pages.line(" EQUILIBRIUM OF THE NONLINEAR MODEL. AN UNSTABLE SHIP KEEPS TURNING, EACH SIDE ITS OWN WAY)");
+    }
     pages.line("");
     pages.line(fmt::format("{:>10}{:>12}{:>16}{:>16}{:>12}", "RUDDER", "RELEASED", "YAW RATE AT", "RESIDUAL", "RUN"));
     pages.line(fmt::format("{:>10}{:>12}{:>16}{:>16}{:>12}", "ANGLE", "AT", "RELEASE", "YAW RATE", "AFTER"));

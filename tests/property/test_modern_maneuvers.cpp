@@ -111,9 +111,10 @@ TEST(Imo, InitialTurningDistanceIsTheTrackLengthAtTenDegrees) {
 }
 
 TEST(PullOut, StableShipSettlesToZeroFromBothSides) {
-  ShipData ship = mariner();
-  ship.initial_condition = InitialCondition::StraightEquilibrium;  // the rudder holds a straight course
-  const Prediction p = predict(ship, pull_outs(20), PredictionOptions{});
+  // The default start (outside --classic) is the straight-course equilibrium, and the
+  // pull-out returns the rudder to its angle: a stable ship ends on a straight course.
+  const Prediction p = predict(mariner(), pull_outs(20), PredictionOptions{});
+  EXPECT_EQ(p.initial_condition, InitialCondition::StraightEquilibrium);
   ASSERT_EQ(p.pull_outs.size(), 2u);
   for (const auto& r : p.pull_outs) {
     ASSERT_TRUE(r.run.result.ok()) << r.run.result.message;
@@ -125,10 +126,90 @@ TEST(PullOut, StableShipSettlesToZeroFromBothSides) {
 
 TEST(PullOut, StableShipFromTheNeutralAngleSettlesToOneRateFromBothSides) {
   // With the 1965 start (rudder at the linear neutral angle, v = 0) the nonlinear steady
-  // state at that rudder is a slow turn: both sides settle to the same small rate.
-  const Prediction p = predict(mariner(), pull_outs(20), PredictionOptions{});
-  EXPECT_TRUE(pull_out_stable(p.pull_outs[0].measures, p.pull_outs[1].measures));
-  EXPECT_LT(std::abs(deg(p.pull_outs[0].measures.residual_yaw_rate)), 0.05);
+  // state at that rudder is a slow turn: both sides settle to the same small rate, the
+  // -0.0236 deg/s of docs/imo.md section 2, with either integrator.
+  for (PredictionOptions options : {classic_1965_options(), PredictionOptions{}}) {
+    options.initial_condition = InitialCondition::NeutralRudder;
+    const Prediction p = predict(mariner(), pull_outs(20), options);
+    EXPECT_EQ(p.initial_state.v, 0.0);
+    EXPECT_EQ(p.initial_rudder, p.stability.neutral_rudder);
+    EXPECT_TRUE(pull_out_stable(p.pull_outs[0].measures, p.pull_outs[1].measures));
+    for (const auto& r : p.pull_outs) EXPECT_NEAR(deg(r.measures.residual_yaw_rate), -0.0236, 0.0005);
+  }
+  // --classic is that start by default.
+  EXPECT_EQ(predict(mariner(), {}, classic_1965_options()).initial_condition, InitialCondition::NeutralRudder);
+}
+
+TEST(StraightStart, IsAnEquilibriumForAnyAsymmetry) {
+  // Property: outside --classic, whatever the asymmetry Y0, N0 (and the rudder's
+  // effectiveness ND), the state the maneuvers start from has no sway or yaw
+  // acceleration, and the rudder left there keeps the ship on a straight course; the
+  // 1965 neutral start (v = 0) has a sway acceleration whenever Y0 + YD delta_n != 0.
+  int cases = 0;
+  for (const double y0 : {-40e-5, -8e-5, 0.0, 8e-5, 40e-5})
+    for (const double n0 : {-20e-5, -4e-5, 0.0, 4e-5, 20e-5})
+      for (const double nd_scale : {0.5, 1.0, 2.0}) {
+        ShipData ship = mariner();
+        ship.coefficients[Coef::Y0] = y0;
+        ship.coefficients[Coef::N0] = n0;
+        ship.coefficients[Coef::ND] *= nd_scale;
+        const Prediction p = predict(ship, {}, PredictionOptions{});
+        ASSERT_EQ(p.initial_condition, InitialCondition::StraightEquilibrium);
+        const AbkowitzModel model = prediction_model(p);
+        const State& x = p.initial_state;
+        EXPECT_EQ(x.u, ship.approach_speed);
+        EXPECT_EQ(x.r, 0.0);
+        const auto a = model.accelerations(x.u, x.v, x.r, p.initial_rudder);
+        const std::string at = "Y0 = " + std::to_string(y0) + ", N0 = " + std::to_string(n0);
+        EXPECT_LT(std::abs(a[1]), 1e-12) << "vdot [m/s^2], " << at;
+        EXPECT_LT(std::abs(deg(a[2])), 1e-12) << "rdot [deg/s^2], " << at;
+        // The same data from the 1965 start: v = 0 leaves the sway force of Y0 + YD delta unbalanced.
+        PredictionOptions neutral;
+        neutral.initial_condition = InitialCondition::NeutralRudder;
+        const Prediction q = predict(ship, {}, neutral);
+        const double y_left = ship.coefficients[Coef::Y0] + ship.coefficients[Coef::YD] * q.initial_rudder;
+        if (std::abs(y_left) > 1e-6)
+          EXPECT_GT(std::abs(model.accelerations(x.u, 0, 0, q.initial_rudder)[1]), 1e-6) << at;
+        ++cases;
+      }
+  EXPECT_EQ(cases, 75);
+}
+
+TEST(StraightStart, PullOutsSettleToZeroYawRateForAnyAsymmetry) {
+  // The pull-out returns the rudder to the straight-course angle: a stable ship then
+  // settles to r = 0 from both sides, whatever its asymmetry.
+  for (const double y0 : {-40e-5, 40e-5})
+    for (const double n0 : {-20e-5, 20e-5}) {
+      ShipData ship = mariner();
+      ship.coefficients[Coef::Y0] = y0;
+      ship.coefficients[Coef::N0] = n0;
+      const Prediction p = predict(ship, pull_outs(20), PredictionOptions{});
+      ASSERT_EQ(p.pull_outs.size(), 2u);
+      for (const auto& r : p.pull_outs) {
+        ASSERT_TRUE(r.run.result.ok()) << r.run.result.message;
+        EXPECT_GT(std::abs(deg(r.measures.release_yaw_rate)), 0.3);
+        EXPECT_LT(std::abs(deg(r.measures.residual_yaw_rate)), 1e-3)
+            << "Y0 = " << y0 << ", N0 = " << n0 << ", from " << deg(r.run.rudder) << " deg";
+      }
+    }
+}
+
+TEST(StraightStart, ShipWithoutEquilibriumFallsBackToTheNeutralStartWithAWarning) {
+  // No sway or yaw force depends on v or the rudder: f2 = f3 = 0 has no solution to find.
+  ShipData ship = mariner();
+  for (const Coef c : {Coef::YV, Coef::YVVV, Coef::YVRR, Coef::YVDD, Coef::YVU, Coef::YVUU, Coef::YRVV, Coef::YRDD,
+                       Coef::YD, Coef::YDDD, Coef::YDVV, Coef::YDRR, Coef::YDU, Coef::YDUU, Coef::YVRD, Coef::NV,
+                       Coef::NVVV, Coef::NVRR, Coef::NVDD, Coef::NVU, Coef::NVUU, Coef::NRVV, Coef::NRDD, Coef::ND,
+                       Coef::NDDD, Coef::NDVV, Coef::NDRR, Coef::NDU, Coef::NDUU, Coef::NVRD})
+    ship.coefficients[c] = 0;
+  const Prediction p = predict(ship, {}, PredictionOptions{});
+  EXPECT_EQ(p.initial_condition, InitialCondition::NeutralRudder);
+  EXPECT_TRUE(std::any_of(p.warnings.begin(), p.warnings.end(), [](const std::string& w) {
+    return w.find("no straight-course equilibrium") != std::string::npos;
+  }));
+  // Asked for in the ship file, the equilibrium is required.
+  ship.initial_condition = InitialCondition::StraightEquilibrium;
+  EXPECT_THROW(predict(ship, {}, PredictionOptions{}), InputError);
 }
 
 TEST(PullOut, UnstableHullKeepsTurningEachSideItsOwnWay) {

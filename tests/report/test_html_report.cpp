@@ -80,7 +80,7 @@ TEST(HtmlReport, HoldsEverySectionOfThePrediction) {
         "Reverse spiral (Bech)</h3>"})
     EXPECT_NE(html.find(heading), std::string::npos) << heading;
   // One row per turning-parameter run and per spiral step; one history per turn and zig-zag.
-  EXPECT_NE(html.find("<td>35.0</td><td>1859</td><td>−1195</td>"), std::string::npos);  // docs/maneuvers: 1859 / -1195 ft
+  EXPECT_NE(html.find("<td>35.0</td><td>1859</td><td>−1194</td>"), std::string::npos);  // docs/maneuvers: 1859 / -1194 ft
   EXPECT_EQ(count(html, "<details>"), p.turning_circles.size() + p.zigzags.size());
   // Units in the headers: the MARINER's report_units are imperial.
   EXPECT_NE(html.find("advance (90°)<br><span class=\"u\">ft</span>"), std::string::npos);

@@ -255,7 +255,9 @@ TEST(Plots, SpeedLossStartsAtTheApproachSpeedInKnots) {
   const auto figures4 = prediction_figures(p);
   const Figure& f = find_figure(figures4, "speed_turning");
   ASSERT_EQ(f.series().size(), 2u);
-  EXPECT_NEAR(f.series()[0]->y.front(), p.ship.approach_speed / units::kKnot, 1e-9);
+  // The total speed of the straight-course start, u0 with its small drift.
+  EXPECT_NEAR(f.series()[0]->y.front(), std::hypot(p.initial_state.u, p.initial_state.v) / units::kKnot, 1e-9);
+  EXPECT_NEAR(f.series()[0]->y.front(), p.ship.approach_speed / units::kKnot, 1e-4);
   EXPECT_LT(f.series()[0]->y.back(), 0.8 * f.series()[0]->y.front());  // a tight turn loses speed
   EXPECT_EQ(f.y_label, "total speed U [kn]");
 }

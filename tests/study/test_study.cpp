@@ -304,7 +304,8 @@ TEST(StudyFileErrors, SameProblemInManyGridPointsIsReportedOnce) {
 key = "approach.speed"
 values = ["12 kn", "25 kn", "30 kn"]
 )");
-  EXPECT_NE(m.find("must include the approach speed 25 kn (in case \"speed=25 kn\")"), std::string::npos) << m;
+  EXPECT_NE(m.find("must include the approach speed 25 kn; extend the table up to 25 kn"), std::string::npos) << m;
+  EXPECT_NE(m.find("(docs/ship-file.md section 4) (in case \"speed=25 kn\")"), std::string::npos) << m;
   EXPECT_NE(m.find("must include the approach speed 30 kn"), std::string::npos) << m;
   const std::string many = problem_of("[[grid]]\nkey = \"coefficients.NRDTO\"\nvalues = [1, 2, 3]\n");
   EXPECT_NE(many.find("unknown key (did you mean \"NRDOT\"?) (in case \"NRDTO=1\" and 2 others)"), std::string::npos) << many;

@@ -77,8 +77,8 @@ enum class SpeedScaling {
 
 /// The straight course every maneuver starts from (docs/model.md section 8.3; issue 5).
 enum class InitialCondition {
-  NeutralRudder,        ///< u = u0, v = r = 0, rudder holding the yaw moment (1965)
-  StraightEquilibrium,  ///< u = u0, r = 0, v and rudder from f2 = f3 = 0
+  NeutralRudder,        ///< u = u0, v = r = 0, rudder at the neutral angle of f3 (1965, `--classic`)
+  StraightEquilibrium,  ///< u = u0, r = 0, v and rudder from f2 = f3 = 0 (the default otherwise)
 };
 
 /// Units in which the report prints (those of the ship file).
@@ -138,7 +138,10 @@ struct ShipData {
   SteeringGear steering;
   Coefficients coefficients;                ///< non-dimensional
   SpeedScaling scaling = SpeedScaling::ForwardSpeed;
-  InitialCondition initial_condition = InitialCondition::NeutralRudder;
+  /// `[model] initial_condition` when the ship file gives it; unset, the prediction's
+  /// options decide (PredictionOptions::initial_condition: the equilibrium, or the 1965
+  /// neutral start with `--classic`).
+  std::optional<InitialCondition> initial_condition;
   DisplayUnits display;
   std::optional<double> iz_prime;           ///< Iz' (non-dim), informational
 };
