@@ -8,6 +8,7 @@ add_executable(shipman_tests
   unit/test_analysis.cpp
   unit/test_imo.cpp
   unit/test_output_files.cpp
+  unit/test_output_directory.cpp
   unit/test_output_set.cpp
   unit/test_validate.cpp
   golden/test_xfit.cpp

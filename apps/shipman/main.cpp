@@ -309,7 +309,8 @@ static int run(int argc, char** argv) {
       "Exit codes: 0 ok, 1 bad input, 2 bad usage, 3 cannot write output, 4 a maneuver failed.");
   predict_cmd->add_option("ship", a.ship_file, "Ship file (TOML, docs/ship-file.md)")->required()->check(CLI::ExistingFile);
   predict_cmd->add_option("-o,--output", a.output_dir,
-                          "Directory for report.txt, results.json, CSV histories, plots and report.html");
+                          "Directory for report.txt, results.json, CSV histories, plots and report.html; "
+                          "replaced as a whole (new, empty or an earlier output set: docs/faults.md)");
   predict_cmd->add_flag("--classic", a.classic,
                         "Reproduce the 1965 program: semi-implicit Euler with dt = 1 s, events at the step "
                         "reached, page-4 distances truncated as XPMC printed them");

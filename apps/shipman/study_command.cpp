@@ -137,7 +137,9 @@ StudyCommands::StudyCommands(CLI::App& app) {
       "DIR receives study.json and cases/; `shipman merge` then writes the summary.\n"
       "Exit codes: 0 ok, 1 bad input, 2 bad usage, 3 cannot write output, 4 some case failed.");
   study_->add_option("study", study_file_, "Study file (TOML, docs/study.md)")->required()->check(CLI::ExistingFile);
-  study_->add_option("-o,--output", output_dir_, "Output directory (required unless --list)");
+  study_->add_option("-o,--output", output_dir_,
+                     "Output directory (required unless --list); replaced as a whole (new, empty or an earlier "
+                     "output set: docs/faults.md)");
   study_->add_option("-j,--jobs", jobs_, "Worker threads (default: the machine's cores)")->check(CLI::Range(1u, 4096u));
   study_->add_option("--shard", shard_, "Run only shard I of N (cases with index % N == I), e.g. 0/4");
   study_->add_option("--plots", plots_, "Plot formats, comma-separated: svg,png,pdf (default: the study's [output] plots)");
@@ -156,7 +158,8 @@ StudyCommands::StudyCommands(CLI::App& app) {
       "Monte-Carlo histograms are drawn by the merge too. Each case's results.json stays in its\n"
       "shard's DIR/cases/ (study.json names it).");
   merge_->add_option("dirs", merge_dirs_, "Output directories of the shards")->required()->check(CLI::ExistingDirectory);
-  merge_->add_option("-o,--output", merge_output_, "Directory for the merged summary")->required();
+  merge_->add_option("-o,--output", merge_output_,
+                     "Directory for the merged summary; replaced as a whole (not one of the DIRs)")->required();
   merge_->add_option("--plots", plots_, "Histogram formats, comma-separated: svg,png,pdf (default: svg)");
   merge_->add_flag("--no-plots", no_plots_, "Do not draw histograms");
   merge_->add_flag("-q,--quiet", quiet_, "Do not list the files written");

@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
-# An interrupted run leaves the previous outputs intact and no temporary file.
+# An interrupted run leaves the previous outputs intact, and the next run removes what it
+# left beside them (docs/faults.md).
 # Usage: sigint.sh SHIPMAN SHIP_FILE
 set -euo pipefail
 exe=$1 ship=$2
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+dir=$tmp/out
 "$exe" predict "$ship" --no-imo --no-spiral --no-reverse-spiral --no-pull-out -q -o "$dir"
 before=$(cd "$dir" && ls -A | sort && cat report.txt results.json | md5sum)
 
@@ -27,4 +29,8 @@ if [ "$before" != "$after" ]; then
   ls -A "$dir"
   exit 1
 fi
-echo "OK: interrupted run (exit $status) left the previous outputs intact"
+extra=$(ls -A "$tmp" | grep -vxE 'out|\.out\.lock|\.out\.staging-.{6}' || true)
+[ -z "$extra" ] || { echo "FAIL: unexpected entries beside the set: $extra"; exit 1; }
+"$exe" predict "$ship" --no-imo --no-spiral --no-reverse-spiral --no-pull-out -q -o "$dir"
+[ "$(ls -A "$tmp")" = "$(printf '.out.lock\nout')" ] || { echo "FAIL: the next run left: $(ls -A "$tmp")"; exit 1; }
+echo "OK: interrupted run (exit $status) left the previous outputs intact; the next run cleaned up"
