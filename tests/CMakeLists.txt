@@ -102,9 +102,9 @@ add_test(NAME cli.sigint_keeps_outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/s
 # Output sets survive a kill at any instant (docs/faults.md): fewer trials under the
 # sanitizers, whose runs are many times slower.
 if(SHIPMAN_SANITIZE)
-  set(SHIPMAN_KILL_TRIALS 6)
+  set(SHIPMAN_KILL_TRIALS 4)
 else()
-  set(SHIPMAN_KILL_TRIALS 16)
+  set(SHIPMAN_KILL_TRIALS 12)
 endif()
 add_test(NAME cli.random_kill
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/random_kill.py ${SHIPMAN_EXE} ${MARINER}

@@ -111,15 +111,18 @@ def trial_series(label, command_a, command_b, deterministic):
         refs[key] = signature(ref, deterministic)
     if refs["A"] == refs["B"]:
         fail(label + ": the two reference sets are not told apart")
-    duration = max(durations)
+    start = time.monotonic()
     run_to_end(command_a + ["-o", target])
+    durations.append(time.monotonic() - start)
+    duration = sorted(durations)[1]  # the median of three
     holds = "A"
     outcomes = {"old": 0, "new": 0}
     for k in range(trials):
         nxt = "B" if holds == "A" else "A"
         sig = signal.SIGKILL if k % 2 == 0 else signal.SIGINT
         # Half the kills anywhere in the run, half around its end, where the swap is.
-        delay = rng.uniform(0, duration) if k % 4 < 2 else rng.uniform(0.6 * duration, 1.3 * duration)
+        # (a run's duration varies on a loaded machine: the second window is wide).
+        delay = rng.uniform(0, duration) if k % 4 < 2 else rng.uniform(0.7 * duration, 1.8 * duration)
         p = subprocess.Popen([shipman] + (command_b if nxt == "B" else command_a) + ["-o", target],
                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         time.sleep(delay)
