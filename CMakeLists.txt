@@ -56,6 +56,7 @@ endif()
 set(SHIPMAN_ENGINE_SOURCES
   src/core/errors.cpp
   src/core/units.cpp
+  src/core/nearest_name.cpp
   src/core/state.cpp
   src/core/atomic_file.cpp
   src/core/heap_tuning.cpp
@@ -71,6 +72,7 @@ set(SHIPMAN_ENGINE_SOURCES
   src/analysis/stability.cpp
   src/analysis/trajectory_analysis.cpp
   src/io/ship_file.cpp
+  src/io/ship_overrides.cpp
   src/io/results_json.cpp
   src/io/toml_text.cpp
   src/io/toml_reader.cpp
@@ -82,7 +84,7 @@ set(SHIPMAN_ENGINE_SOURCES
   src/analysis/imo.cpp
   src/study/study_file.cpp
   src/study/study_random.cpp
-  src/study/toml_path.cpp
+  src/io/toml_path.cpp
   src/study/study_options.cpp
   src/study/study_cases.cpp
   src/study/monte_carlo.cpp
@@ -131,7 +133,8 @@ add_library(shipman INTERFACE)
 add_library(shipman::shipman ALIAS shipman)
 target_link_libraries(shipman INTERFACE shipman_engine shipman_plots)
 
-add_executable(shipman_cli apps/shipman/main.cpp apps/shipman/study_command.cpp)
+add_executable(shipman_cli apps/shipman/main.cpp apps/shipman/study_command.cpp apps/shipman/maneuver_selection.cpp
+               apps/shipman/did_you_mean.cpp)
 set_target_properties(shipman_cli PROPERTIES OUTPUT_NAME shipman)
 target_link_libraries(shipman_cli PRIVATE shipman::plots CLI11::CLI11 fmt::fmt shipman_warnings)
 

@@ -10,6 +10,7 @@ add_executable(shipman_tests
   unit/test_output_files.cpp
   unit/test_output_set.cpp
   unit/test_validate.cpp
+  unit/test_ship_overrides.cpp
   golden/test_xfit.cpp
   golden/test_stability.cpp
   golden/test_turning.cpp
@@ -63,6 +64,28 @@ shipman_cli_test(bad_spiral_dsm_count 1 "--spiral-dsm: expected 4 angles DSM1..D
 shipman_cli_test(bad_turning_rudder 1 "--turning-rudders: rudder angle 50 deg exceeds steering.max_angle \\(40 deg\\)" ${SHIPMAN_EXE} predict ${MARINER} --turning-rudders 50)
 shipman_cli_test(bad_unknown_option 2 "The following argument was not expected: --frobnicate" ${SHIPMAN_EXE} predict ${MARINER} --frobnicate)
 shipman_cli_test(bad_zigzag_option 1 "--zigzag: expected RUDDER/HEADING" ${SHIPMAN_EXE} predict ${MARINER} --zigzag 20x20)
+# --set KEY=VALUE (docs/cli.md): problems name the option and the key.
+shipman_cli_test(bad_set_value 1 "--set: steering.rate: must be positive, found \"-2 deg/s\"" ${SHIPMAN_EXE} predict ${MARINER} "--set=steering.rate=-2 deg/s")
+shipman_cli_test(bad_set_unknown_key 1 "--set: coefficients.NRDTO: unknown key \\(did you mean \"NRDOT\"\\?\\)" ${SHIPMAN_EXE} predict ${MARINER} --set coefficients.NRDTO=70)
+shipman_cli_test(bad_set_form 2 "--set: expected KEY=VALUE .* found \"coefficients.NRDOT\" \\(no =\\)" ${SHIPMAN_EXE} predict ${MARINER} --set coefficients.NRDOT)
+shipman_cli_test(bad_set_index 1 "--set: maneuvers.zigzag\\[5\\].rudder_deg: index 5 is past the end of zigzag \\(2 elements\\)" ${SHIPMAN_EXE} predict ${MARINER} "--set=maneuvers.zigzag[5].rudder_deg=10")
+shipman_cli_test(bad_set_option 1 "--set: options.rtol: expected a tolerance from 1e-14 to 1e-2, found 0" ${SHIPMAN_EXE} predict ${MARINER} --set options.rtol=0)
+shipman_cli_test(bad_set_imo 1 "--set: steering.max_angle: must be at most 90 deg" ${SHIPMAN_EXE} imo ${MARINER} "--set=steering.max_angle=120 deg")
+shipman_cli_test(set_warning_at_option 0 "warning: --set: coefficients.YV: YV > 0 is unusual" ${SHIPMAN_EXE} predict ${MARINER} --set coefficients.YV=400 --maneuvers turning --turning-rudders 35 --json)
+shipman_cli_test(set_warning_keeps_file_line 0 "warning: [^ ]*warn_sign.toml:70: coefficients.YV: YV > 0 is unusual" ${SHIPMAN_EXE} predict ${BAD}/warn_sign.toml --set coefficients.NRDOT=80 --maneuvers turning --turning-rudders 35 --json)
+add_test(NAME cli.set_and_maneuvers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/set_and_maneuvers.sh ${SHIPMAN_EXE} ${MARINER})
+# --maneuvers: one table of names; contradictions are usage errors.
+shipman_cli_test(bad_maneuvers_name 2 "--maneuvers: unknown maneuver \"zigzg\" \\(did you mean \"zigzag\"\\?\\). expected a comma-separated list of turning, zigzag, spiral, reverse-spiral, pull-out, imo" ${SHIPMAN_EXE} predict ${MARINER} --maneuvers turning,zigzg)
+shipman_cli_test(bad_maneuvers_removed 2 "--maneuvers: names spiral and --no-spiral removes it" ${SHIPMAN_EXE} predict ${MARINER} --maneuvers spiral --no-spiral)
+shipman_cli_test(bad_maneuvers_ignored_option 2 "--maneuvers: does not name zigzag, so --zigzag would be ignored" ${SHIPMAN_EXE} predict ${MARINER} --maneuvers turning --zigzag 10/10)
+# "Did you mean" for mistyped subcommands and options.
+shipman_cli_test(did_you_mean_subcommand 2 "unknown subcommand \"predct\" \\(did you mean \"predict\"\\?\\)" ${SHIPMAN_EXE} predct ${MARINER})
+shipman_cli_test(did_you_mean_option 2 "unknown option \"--rtl\" for predict \\(did you mean \"--rtol\"\\?\\)" ${SHIPMAN_EXE} predict ${MARINER} --rtl 1e-6)
+shipman_cli_test(did_you_mean_study_option 2 "unknown option \"--job\" for study \\(did you mean \"--jobs\"\\?\\)" ${SHIPMAN_EXE} study ${PROJECT_SOURCE_DIR}/examples/power_plant/study.toml --job 2 --list)
+shipman_cli_test(did_you_mean_far_name 2 "unknown subcommand \"foo\". the subcommands are predict, imo, check, study, merge" ${SHIPMAN_EXE} foo)
+# The docs: every subcommand's --help and docs/cli.md list the same options.
+add_test(NAME cli.help_parity COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/help_parity.py ${SHIPMAN_EXE} ${PROJECT_SOURCE_DIR}/docs/cli.md)
+shipman_cli_test(predict_help_footer 0 "each maneuver option above replaces" ${SHIPMAN_EXE} predict --help)
 
 # Bad input: one clear message naming file, line and key; nothing is written.
 foreach(case_regex

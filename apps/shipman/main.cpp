@@ -16,10 +16,13 @@
 #include "shipman/io/names.hpp"
 #include "shipman/io/results_json.hpp"
 #include "shipman/io/ship_file.hpp"
+#include "shipman/io/ship_overrides.hpp"
 #include "shipman/model/validate.hpp"
 #include "shipman/prediction.hpp"
 #include "shipman/report/prediction_outputs.hpp"
 #include "shipman/report/text_report.hpp"
+#include "did_you_mean.hpp"
+#include "maneuver_selection.hpp"
 #include "study_command.hpp"
 
 namespace {
@@ -30,6 +33,8 @@ enum ExitCode { kOk = 0, kInputError = 1, kUsage = 2, kOutputError = 3, kManeuve
 
 struct PredictArgs {
   std::string ship_file;
+  std::vector<std::string> settings;   ///< --set KEY=VALUE, in order
+  std::vector<std::string> maneuvers;  ///< --maneuvers NAME,...; empty: every family the spec has
   std::string output_dir;
   bool classic = false;
   std::string integrator;
@@ -117,7 +122,9 @@ std::string cli_option(const std::string& key) {
 }
 
 int run_predict(const PredictArgs& a) {
-  ShipFile file = load_ship_file(a.ship_file);
+  std::vector<ShipSetting> settings;
+  for (const auto& s : a.settings) settings.push_back(parse_setting(s, "--set"));
+  ShipFile file = load_ship_file(a.ship_file, settings, "--set");
   for (const auto& w : file.warnings) std::cerr << "shipman: warning: " << w << "\n";
 
   PredictionOptions options = a.classic ? classic_1965_options() : PredictionOptions{};
@@ -132,6 +139,7 @@ int run_predict(const PredictArgs& a) {
   if (!a.interpolation.empty()) options.interpolation = *parse_name<Interpolation>(a.interpolation);
   if (!a.initial_rudder.empty()) options.initial_rudder = *parse_name<InitialRudder>(a.initial_rudder);
   if (!a.printed_distances.empty()) options.printed_distances = *parse_name<PrintedDistances>(a.printed_distances);
+  apply_option_settings(options, settings, "--set");  // options.NAME: after the options above
 
   PredictionSpec spec = file.maneuvers;
   if (!a.turning_rudders.empty()) {
@@ -183,6 +191,7 @@ int run_predict(const PredictArgs& a) {
   }
   if (a.no_reverse_spiral) spec.reverse_spiral.reset();
   if (a.no_pull_out) spec.pull_out_rudders.clear();
+  if (!a.maneuvers.empty()) cli::select_maneuver_families(spec, a.maneuvers);
   if (a.imo_only) {
     spec = PredictionSpec{};
     spec.imo = true;
@@ -280,6 +289,23 @@ static const CLI::Validator kToleranceRange = bounds_validator(shipman::toleranc
 static const CLI::Validator kStepRange = bounds_validator(shipman::classic_step_problem, "1e-6..100");
 static const CLI::Validator kMaxStepRange = bounds_validator(shipman::max_step_problem, "1e-6..1e4");
 
+/// `--set KEY=VALUE` of `predict` and `imo` (shipman/io/ship_overrides.hpp): the form here,
+/// the value by the ship-file loader.
+static const CLI::Validator kSettingCheck(
+    [](std::string& text) -> std::string {
+      try {
+        (void)shipman::parse_setting(text, "--set");
+        return {};
+      } catch (const shipman::InputError& e) {
+        return e.problems().front().message;
+      }
+    },
+    "KEY=VALUE");
+static const char* const kSetHelp =
+    "Set a ship-file value, KEY=VALUE, as a study case's set does (docs/study.md section 2): e.g. "
+    "coefficients.NRDOT=92.7, approach.speed=\"20 kn\", maneuvers.zigzag[0].rudder_deg=10; options.NAME "
+    "sets a prediction option (a study's [options]). Checked as in the ship file; repeatable";
+
 int main(int argc, char** argv) {
   shipman::back_heap_with_huge_pages();  // a short run spends less in page faults (bench/README.md)
   CLI::App app{"shipman - prediction of the standard maneuvers of surface ships\n"
@@ -293,10 +319,17 @@ int main(int argc, char** argv) {
   predict_cmd->footer(
       "Without -o the text report goes to standard output. With -o DIR, DIR receives report.txt,\n"
       "results.json (docs/results.md), CSV time histories, the plots as SVG, PNG and PDF, and\n"
-      "report.html: all of it on one page, plots inlined (docs/plots.md). The maneuvers come\n"
-      "from the ship file's [maneuvers] section (or the 1965 standard set); options below replace them.\n"
+      "report.html: all of it on one page, plots inlined (docs/plots.md).\n"
+      "The maneuvers come from the ship file's [maneuvers] section (or the 1965 standard set) as\n"
+      "--set leaves it; each maneuver option above replaces its family's values; --maneuvers keeps\n"
+      "only the families it names, and each --no-* flag removes one (docs/cli.md).\n"
       "Exit codes: 0 ok, 1 bad input, 2 bad usage, 3 cannot write output, 4 a maneuver failed.");
   predict_cmd->add_option("ship", a.ship_file, "Ship file (TOML, docs/ship-file.md)")->required()->check(CLI::ExistingFile);
+  predict_cmd->add_option("--set", a.settings, kSetHelp)->check(kSettingCheck);
+  predict_cmd->add_option("--maneuvers", a.maneuvers,
+                          "Run only these maneuvers, NAME[,NAME...]: " + shipman::cli::maneuver_families_help() +
+                              "; a family named but absent from the ship file runs its 1965 standard set")
+      ->delimiter(',');
   predict_cmd->add_option("-o,--output", a.output_dir,
                           "Directory for report.txt, results.json, CSV histories, plots and report.html");
   predict_cmd->add_flag("--classic", a.classic,
@@ -343,6 +376,12 @@ int main(int argc, char** argv) {
   predict_cmd->add_flag("--no-plots", a.no_plots, "With -o: write the text, JSON and CSV outputs only, no plots or report.html");
   predict_cmd->add_flag("--json", a.json, "Without -o: print results.json instead of the report");
   predict_cmd->add_flag("-q,--quiet", a.quiet, "Do not list the files written");
+  predict_cmd->parse_complete_callback([&a, predict_cmd] {
+    if (a.maneuvers.empty()) return;
+    const std::string why = shipman::cli::maneuver_selection_problem(
+        a.maneuvers, [&](std::string_view option) { return predict_cmd->count(std::string(option)) > 0; });
+    if (!why.empty()) throw CLI::ValidationError("--maneuvers", why);
+  });
 
   PredictArgs imo_args;
   imo_args.imo_only = true;
@@ -354,6 +393,7 @@ int main(int argc, char** argv) {
       "Stopping ability is reported as not assessed (no astern-thrust model).\n"
       "Exit codes: 0 assessed (whatever the verdict), 1 bad input, 2 bad usage, 4 a maneuver failed.");
   imo_cmd->add_option("ship", imo_args.ship_file, "Ship file (TOML, docs/ship-file.md)")->required()->check(CLI::ExistingFile);
+  imo_cmd->add_option("--set", imo_args.settings, kSetHelp)->check(kSettingCheck);
   imo_cmd->add_flag("--classic", imo_args.classic, "Use the 1965 integrator (semi-implicit Euler, dt = 1 s)");
   imo_cmd->add_option("--rtol", imo_args.rel_tol, "Adaptive integrator error tolerance")
       ->check(kToleranceRange)->default_val(1e-9);
@@ -369,7 +409,9 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? kOk : kUsage;
+    const int code = app.exit(e);
+    if (code != 0) std::cerr << shipman::cli::usage_suggestions(app, argc, argv);
+    return code == 0 ? kOk : kUsage;
   }
   try {
     if (predict_cmd->parsed()) return run_predict(a);

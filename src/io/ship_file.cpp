@@ -14,6 +14,7 @@
 #include <sstream>
 #include <toml++/toml.h>
 
+#include "io/toml_path.hpp"
 #include "io/toml_reader.hpp"
 #include "io/toml_text.hpp"
 #include "shipman/core/errors.hpp"
@@ -453,8 +454,16 @@ void check_with_library(Reader& r) {
 
 InputError with_lines(const InputError& e, const ShipFile& file) {
   std::vector<InputProblem> problems = e.problems();
-  for (auto& p : problems)
-    if (p.line == 0) p.line = line_for(file.key_lines, p.key);
+  for (auto& p : problems) {
+    const auto set = std::find_if(file.set_keys.rbegin(), file.set_keys.rend(),
+                                  [&](const auto& s) { return toml_path::key_covers(s.first, p.key); });
+    if (set != file.set_keys.rend()) {
+      p.file = set->second;
+      p.line = 0;
+    } else if (p.line == 0) {
+      p.line = line_for(file.key_lines, p.key);
+    }
+  }
   return InputError(problems);
 }
 

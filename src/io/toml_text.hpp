@@ -10,7 +10,7 @@
 
 namespace shipman::toml_text {
 
-/// Case-insensitive Levenshtein distance.
+/// Case-insensitive Levenshtein distance (shipman/core/nearest_name.hpp).
 std::size_t edit_distance(std::string_view a, std::string_view b);
 
 /// " (did you mean \"X\"?)" for the nearest of `known`, or "" when none is near.
@@ -18,6 +18,10 @@ std::string suggestion(std::string_view key, const std::vector<std::string>& kno
 
 /// "the string \"x\"", "the integer 3", "an array", ...
 std::string type_name(const toml::node& n);
+
+/// "FILE:LINE: KEY: message" -> "KEY: message" (the location of a loader warning about a
+/// table printed back and read again means nothing).
+std::string strip_location(const std::string& w, const std::string& file);
 
 /// The line a node starts on.
 int line_of(const toml::node& n);

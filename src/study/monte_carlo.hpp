@@ -8,9 +8,11 @@
 
 #include "io/toml_reader.hpp"
 #include "shipman/study/study.hpp"
-#include "study/toml_path.hpp"
+#include "io/toml_path.hpp"
 
 namespace shipman::study_detail {
+
+using namespace toml_path;  // Path, parse_path, set_path ... (src/io/toml_path.hpp)
 
 using toml_reader::Problems;
 

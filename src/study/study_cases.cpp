@@ -32,35 +32,16 @@ Override make_override(const std::string& key, Path path, const toml::node& valu
 }
 
 void flatten(Problems& P, const toml::table& t, const std::string& prefix, std::vector<Override>& out) {
-  for (auto&& [k, n] : t) {
-    const std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
-    if (const toml::table* sub = n.as_table()) {
-      flatten(P, *sub, key, out);
-      continue;
-    }
+  for_each_value(t, prefix, [&](const std::string& key, const toml::node& n) {
     std::string why;
-    auto path = parse_path(key, why);
-    if (!path) {
-      P.add(line_of(n), key, why);
-      continue;
-    }
-    out.push_back(make_override(key, std::move(*path), n, line_of(n)));
-  }
+    if (auto path = parse_path(key, why)) out.push_back(make_override(key, std::move(*path), n, line_of(n)));
+    else P.add(line_of(n), key, why);
+  });
 }
 
 namespace {
 
 // The loader's problems, relocated to where a case set the value.
-
-bool key_covers(const std::string& override_key, const std::string& problem_key) {
-  auto starts = [](const std::string& s, const std::string& p) { return s.compare(0, p.size(), p) == 0; };
-  if (problem_key == override_key) return true;
-  if (starts(problem_key, override_key) && (problem_key[override_key.size()] == '.' || problem_key[override_key.size()] == '['))
-    return true;
-  // A problem on a section or array the override goes through ("steerin" for "steerin.rate").
-  return starts(override_key, problem_key) &&
-         (override_key[problem_key.size()] == '.' || override_key[problem_key.size()] == '[');
-}
 
 std::string strip_indices(std::string key) {
   for (std::size_t b; (b = key.find('[')) != std::string::npos;) {
@@ -99,18 +80,6 @@ InputProblem relocate(const Context& c, const InputProblem& p, const std::vector
   if (it == c.base->key_lines.end()) it = c.base->key_lines.find(strip_indices(p.key));
   out.line = it == c.base->key_lines.end() ? 0 : it->second;
   return out;
-}
-
-std::string strip_location(const std::string& w, const std::string& file) {
-  if (w.compare(0, file.size(), file) != 0) return w;
-  std::size_t pos = file.size();
-  if (pos < w.size() && w[pos] == ':') {
-    ++pos;
-    while (pos < w.size() && std::isdigit(static_cast<unsigned char>(w[pos]))) ++pos;
-    if (pos < w.size() && w[pos] == ':') ++pos;
-    if (pos < w.size() && w[pos] == ' ') ++pos;
-  }
-  return w.substr(pos);
 }
 
 namespace {

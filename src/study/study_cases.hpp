@@ -9,12 +9,15 @@
 #include <vector>
 
 #include "io/toml_reader.hpp"
+#include "io/toml_text.hpp"
 #include "shipman/io/ship_file.hpp"
 #include "shipman/study/study.hpp"
 #include "study/study_options.hpp"
-#include "study/toml_path.hpp"
+#include "io/toml_path.hpp"
 
 namespace shipman::study_detail {
+
+using namespace toml_path;  // Path, parse_path, set_path ... (src/io/toml_path.hpp)
 
 using toml_reader::Problems;
 
@@ -57,9 +60,7 @@ struct Context {
   StudyOptions options;  ///< [options]
 };
 
-/// "FILE:LINE: KEY: message" -> "KEY: message" (the location of a loader warning in the
-/// printed table means nothing).
-std::string strip_location(const std::string& w, const std::string& file);
+using toml_text::strip_location;
 
 /// Builds one case; its problems go to `problems` (relocated, labelled with the case).
 StudyCase build_case(const Context& c, std::size_t index, const std::string& name, CaseRole role,

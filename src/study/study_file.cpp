@@ -4,7 +4,7 @@
 //
 // A case is made by applying its overrides to the parsed TOML table of the base ship file
 // and reading the result with the ship-file loader itself (study_cases.cpp), so each
-// override key and value is checked exactly as in a ship file. Key paths: toml_path.cpp;
+// override key and value is checked exactly as in a ship file. Key paths: io/toml_path.cpp;
 // options: study_options.cpp; Monte-Carlo: monte_carlo.cpp; random numbers:
 // study_random.cpp; the TOML reading helpers shared with ship files: io/toml_reader.hpp.
 
@@ -25,7 +25,7 @@
 #include "study/monte_carlo.hpp"
 #include "study/study_cases.hpp"
 #include "study/study_options.hpp"
-#include "study/toml_path.hpp"
+#include "io/toml_path.hpp"
 
 namespace shipman {
 

@@ -5,6 +5,7 @@
 #include <map>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "shipman/core/errors.hpp"
@@ -20,10 +21,14 @@ struct ShipFile {
   std::optional<Interpolation> interpolation;  ///< [open_water] interpolation, if given
   std::vector<std::string> warnings;   ///< plausible but suspicious data
   std::map<std::string, int> key_lines;  ///< line of every key read ("open_water.J" -> 41)
+  /// Keys whose values were set from outside the file, and by what: ("coefficients.NRDOT",
+  /// "--set") (shipman/io/ship_overrides.hpp). Problems about them are reported there.
+  std::vector<std::pair<std::string, std::string>> set_keys;
 };
 
 /// `e` with the line of each problem filled in from `file.key_lines` where it was unknown
-/// (for problems found after loading, e.g. by the X fit).
+/// (for problems found after loading, e.g. by the X fit); a problem about a value set from
+/// outside the file is reported where it was set (`file.set_keys`).
 InputError with_lines(const InputError& e, const ShipFile& file);
 
 /// Reads and validates a ship file. Throws InputError listing every problem found, each

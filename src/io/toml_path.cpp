@@ -1,4 +1,4 @@
-#include "study/toml_path.hpp"
+#include "io/toml_path.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 #include <sstream>
 
-namespace shipman::study_detail {
+namespace shipman::toml_path {
 
 std::optional<Path> parse_path(std::string_view key, std::string& why) {
   Path path;
@@ -103,6 +103,14 @@ bool set_path(toml::table& root, const Path& path, const toml::node& value, std:
   return true;
 }
 
+bool key_covers(const std::string& set_key, const std::string& problem_key) {
+  auto starts = [](const std::string& s, const std::string& p) { return s.compare(0, p.size(), p) == 0; };
+  if (problem_key == set_key) return true;
+  if (starts(problem_key, set_key) && (problem_key[set_key.size()] == '.' || problem_key[set_key.size()] == '['))
+    return true;
+  return starts(set_key, problem_key) && (set_key[problem_key.size()] == '.' || set_key[problem_key.size()] == '[');
+}
+
 bool glob_match(std::string_view pattern, std::string_view s) {
   if (pattern.empty()) return s.empty();
   if (pattern[0] == '*') {
@@ -153,4 +161,4 @@ std::string value_text(const toml::node& n) {
   return s;
 }
 
-}  // namespace shipman::study_detail
+}  // namespace shipman::toml_path

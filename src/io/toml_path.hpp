@@ -1,7 +1,7 @@
 #pragma once
 // Key paths into a TOML table ("coefficients.NRDOT", "maneuvers.zigzag[0].rudder_deg"):
 // parsing, reading, setting, matching patterns, and the text of values. Private to the
-// study module.
+// library: the study module's case overrides and the CLI's `--set` (ship_overrides.cpp).
 
 #include <optional>
 #include <string>
@@ -12,7 +12,7 @@
 
 #include "shipman/core/units.hpp"
 
-namespace shipman::study_detail {
+namespace shipman::toml_path {
 
 struct Segment {
   std::string name;
@@ -33,6 +33,22 @@ const toml::node* get_path(const toml::table& root, const Path& path);
 /// reason when the path goes through something that is not a table, or past an array's end.
 bool set_path(toml::table& root, const Path& path, const toml::node& value, std::string& why);
 
+/// Whether a value set at `set_key` is what a problem on `problem_key` is about: the same
+/// key, one inside it ("a.b" covers "a.b[1]" and "a.b.c"), or a table or array it goes
+/// through ("steerin" for a value set at "steerin.rate").
+bool key_covers(const std::string& set_key, const std::string& problem_key);
+
+/// Calls `leaf(key, node)` for every value of `t` that is not a table, nested tables
+/// walked with their keys joined by dots (arrays are values).
+template <class F>
+void for_each_value(const toml::table& t, const std::string& prefix, F&& leaf) {
+  for (auto&& [k, n] : t) {
+    const std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+    if (const toml::table* sub = n.as_table()) for_each_value(*sub, key, leaf);
+    else leaf(key, n);
+  }
+}
+
 /// "*" matches any run of characters.
 bool glob_match(std::string_view pattern, std::string_view s);
 
@@ -50,4 +66,4 @@ std::string number_text(double v);
 /// The TOML text of a value, for the summary ("\"diesel\"", "92.7", "[5, 1, 5]").
 std::string value_text(const toml::node& n);
 
-}  // namespace shipman::study_detail
+}  // namespace shipman::toml_path
