@@ -86,6 +86,8 @@ shipman_cli_test(did_you_mean_far_name 2 "unknown subcommand \"foo\". the subcom
 # The docs: every subcommand's --help and docs/cli.md list the same options.
 add_test(NAME cli.help_parity COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/help_parity.py ${SHIPMAN_EXE} ${PROJECT_SOURCE_DIR}/docs/cli.md)
 shipman_cli_test(predict_help_footer 0 "each maneuver option above replaces" ${SHIPMAN_EXE} predict --help)
+shipman_cli_test(report_principal 0 "PRINCIPAL SHIP DATA \\(IN CONDITION TESTED\\)" ${SHIPMAN_EXE} predict ${MARINER} --maneuvers turning --turning-rudders 35)
+shipman_cli_test(report_si_kilonewtons 0 "KNOTS +kW +kN +kN +kN\\*m +RPM +kN" ${SHIPMAN_EXE} predict ${MARINER} --set ship.report_units=si --maneuvers turning --turning-rudders 35)
 
 # Bad input: one clear message naming file, line and key; nothing is written.
 foreach(case_regex
@@ -155,6 +157,7 @@ add_test(NAME cli.study.jobs_shards_merge
 add_subdirectory(report)
 add_test(NAME repo.self_contained COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/repo/self_contained.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(repo.self_contained PROPERTIES SKIP_RETURN_CODE 77)
+add_test(NAME repo.results_excerpt COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/repo/results_excerpt.py ${SHIPMAN_EXE} ${PROJECT_SOURCE_DIR}/docs/results.md)
 
 # The installed package (issue 10): cmake --install into a temporary prefix, then
 # examples/library built against it with find_package and with pkg-config (docs/library.md).

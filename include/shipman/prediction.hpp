@@ -35,7 +35,7 @@ struct PredictionSpec {
 /// The standard set: the 1965 report's turning parameters 5..40 deg, the 35 deg port
 /// history, the 20/20 zig-zag (first to starboard, 550 s) and the spiral 25..-25 deg;
 /// with the IMO pair 10/10 after the 20/20, the IMO assessment, a 20 deg pull-out to
-/// either side and a reverse spiral from -0.7 to 0.7 deg/s.
+/// either side and a reverse spiral from -0.6 to 0.6 deg/s in steps of 0.05.
 PredictionSpec standard_1965_spec();
 
 /// The rudder angle every maneuver starts from (docs/model.md section 8.3).

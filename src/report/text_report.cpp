@@ -194,8 +194,8 @@ std::string text_report(const Prediction& p) {
   const double L = pp.length_between_perpendiculars;
 
   // PAGE 1
-  contents.emplace_back("PRINCIPLE SHIP DATA (IN CONDITION TESTED)", pages.begin("ship data"));
-  pages.line("PRINCIPLE SHIP DATA (IN CONDITION TESTED)");
+  contents.emplace_back("PRINCIPAL SHIP DATA (IN CONDITION TESTED)", pages.begin("ship data"));
+  pages.line("PRINCIPAL SHIP DATA (IN CONDITION TESTED)");
   pages.line("");
   auto item = [&](const std::string& name, const std::optional<double>& v, double scale, const std::string& unit,
                   const char* format = "{:12.2f}") {

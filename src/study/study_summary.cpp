@@ -248,7 +248,7 @@ std::string study_report(const StudyResults& r) {
     line("");
   }
   if (per_case && !keys.empty()) {
-    line(fmt::format("KEY PARAMETERS PER CASE (LENGTHS IN {}, SPEEDS IN KN, ANGLES IN DEG, TIMES IN S, RATES IN DEG/S; C IN 1E-5)",
+    line(fmt::format("KEY PARAMETERS PER CASE (LENGTHS IN {}, SPEEDS IN KNOTS, ANGLES IN DEG, TIMES IN S, RATES IN DEG/S; C IN 1E-5)",
                      display_units(r.display).length.report_name));
     line("");
     for (const auto& [metric, head] : keys) line(fmt::format("  {:<8} {}", head, metric));

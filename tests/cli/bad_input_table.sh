@@ -47,6 +47,16 @@ row "reverse spiral step" "$exe" predict $m --reverse-spiral -0.5,0.5,0
 row "tolerance" "$exe" predict $m --rtol 0
 row "unknown option" "$exe" predict $m --frobnicate
 row "missing file" "$exe" predict /nonexistent.toml
+row "--set value" "$exe" predict $m "--set=steering.rate=-2 deg/s"
+row "--set key" "$exe" predict $m --set coefficients.NRDTO=70
+row "--set form" "$exe" predict $m --set coefficients.NRDOT
+row "--set index" "$exe" predict $m "--set=maneuvers.zigzag[5].rudder_deg=10"
+row "--set option" "$exe" predict $m --set options.rtol=0
+row "--maneuvers name" "$exe" predict $m --maneuvers turning,zigzg
+row "--maneuvers and --no-*" "$exe" predict $m --maneuvers spiral --no-spiral
+row "--maneuvers without a family's option" "$exe" predict $m --maneuvers turning --zigzag 10/10
+row "mistyped subcommand" "$exe" predct $m
+row "mistyped option" "$exe" predict $m --rtl 1e-6
 echo
 echo "| numerical fault | command | exit | message |"
 echo "|---|---|---|---|"

@@ -91,7 +91,9 @@ struct DisplayUnits {
 struct DisplayUnit {
   double si = 1;               ///< SI per displayed unit (0.3048 m for ft)
   std::string_view name;       ///< as the HTML report, plots and study tables write it ("ft", "kN")
-  std::string_view report_name;  ///< as the 1965-style text report prints it ("FT", "KN")
+  /// As the 1965-style text report prints it: its capitals for the imperial units ("FT",
+  /// "KNOTS"), the SI symbols for SI ("m", "kN", "kW", "t"), as "KN" would read as knots.
+  std::string_view report_name;
 };
 
 /// The units of every quantity shown, for one choice of DisplayUnits: the one table the
@@ -117,12 +119,12 @@ inline constexpr DisplayUnitSet kImperialDisplay{
 };
 inline constexpr DisplayUnitSet kSiDisplay{
     false,
-    {1.0, "m", "M"},
+    {1.0, "m", "m"},
     {units::kKnot, "kn", "KNOTS"},
-    {1e3, "kN", "KN"},
-    {1e3, "kN·m", "KN*M"},
-    {1e3, "kW", "KW"},
-    {1000.0, "t", "T"},
+    {1e3, "kN", "kN"},
+    {1e3, "kN·m", "kN*m"},
+    {1e3, "kW", "kW"},
+    {1000.0, "t", "t"},
 };
 
 /// The units `d` shows things in.
