@@ -77,10 +77,12 @@ set(SHIPMAN_ENGINE_SOURCES
   src/io/history_csv.cpp
   src/report/text_report.cpp
   src/prediction.cpp
+  src/work_estimate.cpp
   src/output_set.cpp
   src/imo_runs.cpp
   src/analysis/imo.cpp
   src/study/study_file.cpp
+  src/study/study_work.cpp
   src/study/study_random.cpp
   src/study/toml_path.cpp
   src/study/study_options.cpp

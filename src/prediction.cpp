@@ -7,6 +7,7 @@
 #include "shipman/core/errors.hpp"
 #include "shipman/core/units.hpp"
 #include "shipman/model/validate.hpp"
+#include "shipman/work_estimate.hpp"
 
 namespace shipman {
 
@@ -47,6 +48,13 @@ Prediction predict(const ShipData& ship, const PredictionSpec& spec,
                    const PredictionOptions& options, const std::string& source_file) {
   std::vector<InputProblem> problems = validate(ship);
   for (auto&& list : {validate(spec, ship), validate(options)}) problems.insert(problems.end(), list.begin(), list.end());
+  if (problems.empty()) {  // the bounds need a valid spec (finite durations, whole spiral steps)
+    const WorkEstimate work = estimate_work(spec, options);
+    if (std::string why = work_problem(work, options.memory_limit_bytes); !why.empty()) {
+      const bool small_step = options.integrator.kind == IntegratorKind::Classic && options.integrator.classic_step < 1;
+      problems.push_back({"", 0, small_step ? "options.step_s" : work.dominant_key, std::move(why)});
+    }
+  }
   for (auto& q : problems) q.file = source_file;
   if (!problems.empty()) throw InputError(problems);
   Prediction p;

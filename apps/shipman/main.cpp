@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fmt/format.h>
 #include <iostream>
@@ -20,6 +21,7 @@
 #include "shipman/prediction.hpp"
 #include "shipman/report/prediction_outputs.hpp"
 #include "shipman/report/text_report.hpp"
+#include "shipman/work_estimate.hpp"
 #include "study_command.hpp"
 
 namespace {
@@ -59,9 +61,10 @@ struct PredictArgs {
 /// "20/20", "20/20/port", "10/10/starboard/600": rudder/heading[/first side[/duration s]].
 /// The form only: the values are checked by validate() with the other maneuvers.
 ZigzagSpec parse_zigzag(const std::string& text) {
-  std::vector<std::string> parts;
-  std::stringstream in(text);
-  for (std::string part; std::getline(in, part, '/');) parts.push_back(part);
+  std::vector<std::string> parts{""};  // split at every '/', keeping empty fields ("20/20/")
+  for (const char c : text)
+    if (c == '/') parts.emplace_back();
+    else parts.back().push_back(c);
   auto bad = [&](const std::string& why) {
     return InputError({{"", 0, "--zigzag", fmt::format("expected RUDDER/HEADING[/port|starboard[/DURATION]] in "
                                                        "degrees and seconds, e.g. 20/20 or 10/10/port/600; "
@@ -70,6 +73,8 @@ ZigzagSpec parse_zigzag(const std::string& text) {
   if (parts.size() < 2 || parts.size() > 4) throw bad("wrong number of fields");
   ZigzagSpec z;
   try {
+    for (const auto& part : parts)
+      if (part.empty()) throw bad("empty field");
     std::size_t used = 0;
     const double rudder = std::stod(parts[0], &used);
     if (used != parts[0].size()) throw bad("rudder is not a number");
@@ -114,6 +119,29 @@ std::string cli_option(const std::string& key) {
   for (const auto& [k, option] : kOptions)
     if (key.compare(0, k.size(), k) == 0) return std::string(option);
   return key;
+}
+
+/// The bounds of docs/cli.md "Work and memory bounds", before anything runs: refuses what
+/// cannot fit in memory (exit 1, naming the option to change) or on the output's disk
+/// (exit 3), warns above 1 GB of either.
+void check_work(const PredictionSpec& spec, PredictionOptions& options, const std::string& output_dir) {
+  options.memory_limit_bytes = cli::memory_limit_bytes();
+  const WorkEstimate work = estimate_work(spec, options);
+  if (std::string why = work_problem(work, options.memory_limit_bytes); !why.empty()) {
+    const bool small_step = options.integrator.kind == IntegratorKind::Classic && options.integrator.classic_step < 1;
+    const std::string key = small_step ? "options.step_s" : work.dominant_key;
+    throw InputError({{"", 0, cli_option(key) == key ? key : cli_option(key), std::move(why)}});
+  }
+  if (work.memory_bytes > kWarnMemoryBytes)
+    std::cerr << fmt::format("shipman: warning: the histories could take up to {} of memory ({:.3g} s simulated, "
+                             "mostly {})\n", byte_text(work.memory_bytes), work.simulated_time, work.dominant);
+  if (output_dir.empty()) return;
+  if (const auto free = cli::free_bytes(output_dir); free && work.output_bytes > *free)
+    throw OutputError(fmt::format("{}: the outputs could take up to {} and the disk has {} free; make the step larger "
+                                  "or the maneuvers shorter", output_dir, byte_text(work.output_bytes), byte_text(*free)));
+  if (work.output_bytes > kWarnOutputBytes)
+    std::cerr << fmt::format("shipman: warning: the outputs in {}/ could take up to {}\n", output_dir,
+                             byte_text(work.output_bytes));
 }
 
 int run_predict(const PredictArgs& a) {
@@ -201,6 +229,7 @@ int run_predict(const PredictArgs& a) {
     q.key = option;
   }
   if (!problems.empty()) throw InputError(problems);
+  check_work(spec, options, a.output_dir);
 
   Prediction p = [&] {
     try {
@@ -276,6 +305,23 @@ static CLI::Validator bounds_validator(std::string (*problem)(double), std::stri
       },
       std::move(description));
 }
+/// Every number of an option is finite: "nan", "inf" and 1e400 are refused where they are
+/// read, before any default or --no-... flag could hide them.
+static const CLI::Validator kFinite(
+    [](std::string& text) -> std::string {
+      try {
+        std::size_t used = 0;
+        const double v = std::stod(text, &used);
+        if (used != text.size()) return "expected a number, found \"" + text + "\"";
+        if (!std::isfinite(v)) return "expected a finite number, found " + text;
+      } catch (const std::out_of_range&) {
+        return "expected a finite number, found " + text + " (out of range)";
+      } catch (const std::exception&) {
+        return "expected a number, found \"" + text + "\"";
+      }
+      return {};
+    },
+    "FINITE");
 static const CLI::Validator kToleranceRange = bounds_validator(shipman::tolerance_problem, "1e-14..1e-2");
 static const CLI::Validator kStepRange = bounds_validator(shipman::classic_step_problem, "1e-6..100");
 static const CLI::Validator kMaxStepRange = bounds_validator(shipman::max_step_problem, "1e-6..1e4");
@@ -321,23 +367,24 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember(shipman::names_of<shipman::PrintedDistances>()));
   predict_cmd->add_option("--turning-rudders", a.turning_rudders,
                           "Rudder angles [deg] of the turning-parameter table, each run to port and starboard")
-      ->delimiter(',');
+      ->check(kFinite)->delimiter(',');
   predict_cmd->add_option("--turning-circle", a.turning_circles,
-                          "Rudder angles [deg, port +] whose turning-circle history is printed")->delimiter(',');
+                          "Rudder angles [deg, port +] whose turning-circle history is printed")->check(kFinite)->delimiter(',');
   predict_cmd->add_option("--zigzag", a.zigzags,
                           "Zig-zag RUDDER/HEADING[/port|starboard[/DURATION]] in deg and s, e.g. 20/20 or "
                           "10/10/port/600 (repeatable; first order to starboard by default)");
-  predict_cmd->add_option("--spiral-dsm", a.spiral_dsm, "Spiral DSM1..DSM4 [deg], e.g. 25,10,-10,-25")->delimiter(',');
-  predict_cmd->add_option("--spiral-dsmd", a.spiral_dsmd, "Spiral steps DSMD1..DSMD3 [deg], e.g. 5,1,5")->delimiter(',');
+  predict_cmd->add_option("--spiral-dsm", a.spiral_dsm, "Spiral DSM1..DSM4 [deg], e.g. 25,10,-10,-25")->check(kFinite)->delimiter(',');
+  predict_cmd->add_option("--spiral-dsmd", a.spiral_dsmd, "Spiral steps DSMD1..DSMD3 [deg], e.g. 5,1,5")->check(kFinite)->delimiter(',');
   predict_cmd->add_option("--spiral-max-step-time", a.spiral_max_step_time,
-                          "Limit the time of each spiral step [s] (the report's sloped loop)")->check(CLI::PositiveNumber);
+                          "Limit the time of each spiral step [s] (the report's sloped loop)")
+      ->check(kFinite & CLI::PositiveNumber);
   predict_cmd->add_flag("--no-spiral", a.no_spiral, "Do not run the spiral");
   predict_cmd->add_flag("--no-imo", a.no_imo, "Do not run the IMO maneuvers and assessment (docs/imo.md)");
   predict_cmd->add_option("--pull-out", a.pull_outs,
-                          "Pull-out tests from these rudder angles [deg, port +], e.g. 20,-20")->delimiter(',');
+                          "Pull-out tests from these rudder angles [deg, port +], e.g. 20,-20")->check(kFinite)->delimiter(',');
   predict_cmd->add_option("--reverse-spiral", a.reverse_spiral,
                           "Reverse spiral over commanded yaw rates FROM,TO,STEP [deg/s, starboard +], e.g. -0.6,0.6,0.05")
-      ->delimiter(',')->expected(3);
+      ->check(kFinite)->delimiter(',')->expected(3);
   predict_cmd->add_flag("--no-reverse-spiral", a.no_reverse_spiral, "Do not run the reverse spiral");
   predict_cmd->add_flag("--no-pull-out", a.no_pull_out, "Do not run the pull-out tests");
   predict_cmd->add_flag("--no-plots", a.no_plots, "With -o: write the text, JSON and CSV outputs only, no plots or report.html");

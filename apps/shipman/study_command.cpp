@@ -4,6 +4,9 @@
 #include "study_command.hpp"
 
 #include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <cstdio>
 #include <fmt/format.h>
 #include <fstream>
@@ -15,8 +18,31 @@
 #include "shipman/study/results.hpp"
 #include "shipman/study/study.hpp"
 #include "shipman/study/study_plots.hpp"
+#include "shipman/study/study_work.hpp"
+#include "shipman/work_estimate.hpp"
 
 namespace shipman::cli {
+
+double memory_limit_bytes() {
+  const char* text = std::getenv("SHIPMAN_MEMORY_LIMIT_GB");
+  if (!text || !*text) return PredictionOptions{}.memory_limit_bytes;
+  char* end = nullptr;
+  const double gb = std::strtod(text, &end);
+  if (*end != '\0' || !std::isfinite(gb) || !(gb > 0) || gb > 1e6)
+    throw InputError({{"", 0, "SHIPMAN_MEMORY_LIMIT_GB",
+                       fmt::format("expected a number of gigabytes above 0 and at most 1e6, found \"{}\"", text)}});
+  return gb * 1e9;
+}
+
+std::optional<double> free_bytes(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::path probe = std::filesystem::absolute(dir, ec);
+  while (!ec && probe.has_relative_path() && !std::filesystem::exists(probe, ec)) probe = probe.parent_path();
+  const auto space = std::filesystem::space(probe, ec);
+  if (ec) return std::nullopt;
+  return static_cast<double>(space.available);
+}
+
 namespace {
 
 constexpr int kOk = 0;
@@ -92,6 +118,28 @@ class ProgressDisplay {
   double last_time_ = 0;
 };
 
+/// Refuses a study that cannot fit in memory (exit 1) or on the output's disk (exit 3);
+/// warns above 1 GB of either (docs/study.md "Work and memory bounds").
+void check_study_work(const StudyWork& w, double memory_limit, const std::string& output_dir) {
+  if (w.memory_bytes > memory_limit)
+    throw InputError({{"", 0, "--jobs",
+                       fmt::format("the cases running at once could take up to {} of memory (case \"{}\" alone up to "
+                                   "{}), above the limit of {}; run fewer --jobs, make the step larger or the maneuvers "
+                                   "shorter (or raise the limit, docs/study.md#work-and-memory-bounds)",
+                                   byte_text(w.memory_bytes), w.largest_case, byte_text(w.largest_case_memory),
+                                   byte_text(memory_limit))}});
+  if (const auto free = free_bytes(output_dir); free && w.output_bytes > *free)
+    throw OutputError(fmt::format("{}: the study's outputs ({} cases) could take up to {} and the disk has {} free; "
+                                  "split it into shards (--shard) on other disks, or set [output] histories = false",
+                                  output_dir, w.cases, byte_text(w.output_bytes), byte_text(*free)));
+  if (w.memory_bytes > kWarnMemoryBytes)
+    std::cerr << fmt::format("shipman: warning: the cases running at once could take up to {} of memory\n",
+                             byte_text(w.memory_bytes));
+  if (w.output_bytes > kWarnOutputBytes)
+    std::cerr << fmt::format("shipman: warning: the study's outputs in {}/ could take up to {} ({} cases, up to {:.3g} s "
+                             "simulated)\n", output_dir, byte_text(w.output_bytes), w.cases, w.simulated_time);
+}
+
 void print_plots(const StudyPlots& plots, bool quiet) {
   if (!plots.problem.empty()) std::cerr << "shipman: warning: " << plots.problem << "\n";
   if (!quiet && !plots.written.empty()) std::cerr << fmt::format("shipman: wrote {} plot files to plots/\n", plots.written.size());
@@ -159,7 +207,9 @@ int StudyCommands::run_study() const {
     std::cerr << "shipman study: -o DIR is required (or --list to validate only); see shipman study --help\n";
     return 2;  // bad usage, as CLI11's own errors
   }
-  const Study study = load_study_file(study_file_);
+  Study study = load_study_file(study_file_);
+  const double memory_limit = memory_limit_bytes();
+  for (StudyCase& c : study.cases) c.options.memory_limit_bytes = memory_limit;
   for (const auto& w : study.warnings) std::cerr << "shipman: warning: " << w << "\n";
   StudyRunOptions options;
   options.jobs = jobs_;
@@ -185,6 +235,7 @@ int StudyCommands::run_study() const {
   options.output_dir = output_dir_;
   const bool complete_run = options.shard_count == 1;
   options.keep_predictions = complete_run && !formats.empty() && study.cases.size() <= study.output.overlay_limit;
+  check_study_work(estimate_study_work(study, options), memory_limit, output_dir_);
   ProgressDisplay display(progress_, quiet_);
   options.progress = [&](const StudyProgress& p) { display.update(p); };
   const StudyResults results = shipman::run_study(study, options);

@@ -8,6 +8,14 @@
 
 namespace shipman::cli {
 
+/// SHIPMAN_MEMORY_LIMIT_GB in bytes (the memory one prediction's histories may take), or
+/// the library's default (8 GB) when unset; throws InputError when it is not a number of
+/// gigabytes above 0 (docs/cli.md "Work and memory bounds").
+double memory_limit_bytes();
+
+/// Free bytes on the filesystem that holds (or would hold) `dir`; nothing when unknown.
+std::optional<double> free_bytes(const std::string& dir);
+
 /// Registers `study` and `merge` on `app`; after parsing, `run()` runs whichever was
 /// given. Input and output errors are thrown (InputError, OutputError) for main() to map
 /// to messages and exit codes like every other command.

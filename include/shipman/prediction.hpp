@@ -56,6 +56,10 @@ struct PredictionOptions {
   InitialRudder initial_rudder = InitialRudder::Neutral;
   EventLocation events = EventLocation::Interpolated;  ///< how page-4 events are dated
   PrintedDistances printed_distances = PrintedDistances::Rounded;  ///< report style of page 4
+  /// predict() refuses a prediction whose histories could take more memory than this
+  /// (estimate_work, shipman/work_estimate.hpp) [bytes]; the CLI sets it from
+  /// SHIPMAN_MEMORY_LIMIT_GB (docs/cli.md).
+  double memory_limit_bytes = 8e9;
 };
 
 /// The options that reproduce the 1965 program: the classic integrator with dt = 1 s,

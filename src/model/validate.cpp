@@ -24,9 +24,9 @@ std::string indexed(const std::string& key, std::size_t i) { return fmt::format(
 /// "must be positive, found ..." for a quantity: as written when known, else in SI.
 void positive(Problems& P, const WrittenAs& w, const std::string& key, const std::optional<double>& v,
               std::string_view si_unit) {
-  if (!v || *v > 0) return;
+  if (!v || (*v > 0 && std::isfinite(*v))) return;
   const auto it = w.text.find(key);
-  P.add(key, fmt::format("must be positive, found {}",
+  P.add(key, fmt::format("must be {}, found {}", std::isfinite(*v) ? "positive" : "a positive finite number",
                          it != w.text.end() ? "\"" + it->second + "\"" : fmt::format("{:g} {}", *v, si_unit)));
 }
 
@@ -90,13 +90,19 @@ void validate_propulsion(Problems& P, const ShipData& ship, const WrittenAs& w) 
 
 /// A rudder angle [rad] of `key` against the gear's maximum.
 void within_gear(Problems& P, const ShipData& ship, const std::string& key, double angle) {
+  if (!std::isfinite(angle)) {
+    P.add(key, fmt::format("expected a finite rudder angle in degrees, found {}", angle));
+    return;
+  }
   if (std::abs(angle) > ship.steering.max_angle * (1 + 1e-12) + 1e-15)
     P.add(key, fmt::format("rudder angle {} deg exceeds steering.max_angle ({} deg)", deg_text(std::abs(angle)),
                            deg_text(ship.steering.max_angle)));
 }
 
 void positive_time(Problems& P, const std::string& key, double seconds) {
-  if (!(seconds > 0)) P.add(key, fmt::format("must be positive, found {}", seconds));
+  if (!(seconds > 0 && std::isfinite(seconds)))
+    P.add(key, fmt::format("must be {}, found {}", std::isfinite(seconds) ? "positive" : "a positive finite time in seconds",
+                           seconds));
 }
 
 std::string bounded(double v, double lo, double hi, std::string_view expected) {
@@ -124,7 +130,8 @@ std::vector<InputProblem> validate(const ShipData& ship, const WrittenAs& w) {
 
   const SteeringGear& g = ship.steering;
   positive(P, w, "steering.rate", g.rate, "rad/s");
-  if (!(g.time_lag >= 0)) P.add("steering.time_lag", fmt::format("must be >= 0 s, found {}", g.time_lag));
+  if (!(g.time_lag >= 0 && std::isfinite(g.time_lag)))
+    P.add("steering.time_lag", fmt::format("must be a finite number >= 0 s, found {}", g.time_lag));
   positive(P, w, "steering.max_angle", g.max_angle, "rad");
   if (g.max_angle > units::rad(90))
     P.add("steering.max_angle", fmt::format("must be at most 90 deg, found {:.1f} deg", units::deg(g.max_angle)));
@@ -167,9 +174,11 @@ std::vector<InputProblem> validate(const PredictionSpec& spec, const ShipData& s
     if (spec.turning_circle_rudders[i] == 0) P.add(indexed(tc, i), "a turning circle needs a non-zero rudder angle");
     within_gear(P, ship, indexed(tc, i), spec.turning_circle_rudders[i]);
   }
-  if (!(spec.turning_heading_change >= units::rad(180) * (1 - 1e-12)))
+  if (!(spec.turning_heading_change >= units::rad(180) * (1 - 1e-12) && spec.turning_heading_change <= units::rad(3600)))
     P.add("maneuvers.turning_heading_change_deg",
-          fmt::format("must be at least 180 deg (the tactical diameter), found {}", deg_text(spec.turning_heading_change)));
+          fmt::format("expected 180 deg (the tactical diameter) to 3600 deg, found {}",
+                      std::isfinite(spec.turning_heading_change) ? deg_text(spec.turning_heading_change)
+                                                                 : fmt::format("{}", spec.turning_heading_change)));
   positive_time(P, "maneuvers.turning_time_limit_s", spec.turning_time_limit);
   positive_time(P, "maneuvers.history_interval_s", spec.history_interval);
   const std::string po = "maneuvers.pull_out_rudder_deg";
@@ -187,8 +196,10 @@ std::vector<InputProblem> validate(const PredictionSpec& spec, const ShipData& s
     const std::string key = fmt::format("maneuvers.zigzag[{}]", i);
     if (!(z.rudder > 0)) P.add(key + ".rudder_deg", fmt::format("must be positive, found {}", deg_text(z.rudder)));
     within_gear(P, ship, key + ".rudder_deg", z.rudder);
-    if (!(z.heading > 0)) P.add(key + ".heading_deg", fmt::format("must be positive, found {}", deg_text(z.heading)));
-    if (!(z.duration > 0)) P.add(key + ".duration_s", fmt::format("must be positive, found {}", z.duration));
+    if (!(z.heading > 0 && z.heading < units::rad(180)))
+      P.add(key + ".heading_deg", fmt::format("expected a heading change above 0 and below 180 deg, found {}",
+                                              std::isfinite(z.heading) ? deg_text(z.heading) : fmt::format("{}", z.heading)));
+    positive_time(P, key + ".duration_s", z.duration);
     if (z.first_side != 1 && z.first_side != -1)
       P.add(key + ".first", fmt::format("expected +1 (port) or -1 (starboard), found {}", z.first_side));
   }
@@ -198,14 +209,20 @@ std::vector<InputProblem> validate(const PredictionSpec& spec, const ShipData& s
     for (double a : s.dsm) within_gear(P, ship, dsm, a);
     bool steps_positive = true;
     for (double d : s.dsmd)
-      if (!(d > 0)) {
-        P.add(dsmd, fmt::format("steps must be positive, found {}", deg_text(d)));
+      if (!(d > 0 && std::isfinite(d))) {
+        P.add(dsmd, fmt::format("steps must be positive finite angles, found {}", std::isfinite(d) ? deg_text(d) : fmt::format("{}", d)));
         steps_positive = false;
       }
     const bool decreasing = s.dsm[0] > s.dsm[1] && s.dsm[1] > s.dsm[2] && s.dsm[2] > s.dsm[3];
     if (!decreasing) P.add(dsm, "DSM1..DSM4 must decrease strictly");
-    if (decreasing && steps_positive)
-      if (const std::string why = spiral_spec_problem(s); !why.empty()) P.add(dsmd, why);
+    if (decreasing && steps_positive) {
+      double steps = 0;  // the rudder settings of one way down, as a double: no overflow
+      for (std::size_t i = 0; i < 3; ++i) steps += (s.dsm[i] - s.dsm[i + 1]) / s.dsmd[i];
+      if (!(steps <= kMaxSpiralSteps))
+        P.add(dsmd, fmt::format("{:.4g} rudder settings each way; at most {} are run (make DSMD1..DSMD3 larger)", steps,
+                                kMaxSpiralSteps));
+      else if (const std::string why = spiral_spec_problem(s); !why.empty()) P.add(dsmd, why);
+    }
     if (s.max_step_time) positive_time(P, "maneuvers.spiral.max_step_time_s", *s.max_step_time);
   }
   if (spec.reverse_spiral) {
@@ -215,7 +232,13 @@ std::vector<InputProblem> validate(const PredictionSpec& spec, const ShipData& s
     if (r.yaw_rates.size() > kMaxSweepRates)
       P.add(key + ".step_deg_s", fmt::format("{} yaw rates; at most {} are run", r.yaw_rates.size(), kMaxSweepRates));
     positive_time(P, key + ".max_time_s", r.max_time);
-    if (!(r.kp > 0)) P.add(key + ".gain_s", fmt::format("must be positive, found {}", r.kp));
+    for (std::size_t i = 0; i < r.yaw_rates.size(); ++i)
+      if (!std::isfinite(r.yaw_rates[i])) {
+        P.add(key + ".from_deg_s", fmt::format("yaw rate {} is not a finite number: {}", i, r.yaw_rates[i]));
+        break;
+      }
+    if (!(r.kp > 0 && std::isfinite(r.kp))) P.add(key + ".gain_s", fmt::format("must be a positive finite number, found {}", r.kp));
+
   }
   return P.list;
 }
@@ -241,9 +264,13 @@ std::vector<InputProblem> validate(const PredictionOptions& o) {
 
 std::string yaw_rate_sweep_problem(double from, double to, double step) {
   if (!(step > 0)) return fmt::format("must be positive, found {}", step);
+  if (!std::isfinite(step)) return fmt::format("must be a finite number, found {}", step);
   if (!std::isfinite(from) || !std::isfinite(to)) return "FROM and TO must be finite";
-  const std::size_t n = yaw_rate_sweep_size(from, to, step);
-  if (n > kMaxSweepRates) return fmt::format("{} yaw rates from {} to {} deg/s; at most {} are run", n, from, to, kMaxSweepRates);
+  if (std::abs(from) > 90 || std::abs(to) > 90)
+    return fmt::format("FROM and TO must be yaw rates within +-90 deg/s, found {} and {}", from, to);
+  const double n = std::floor(std::abs(to - from) / step + 1e-9) + 1;  // as a double: no overflow
+  if (!(n <= static_cast<double>(kMaxSweepRates)))
+    return fmt::format("{:.4g} yaw rates from {} to {} deg/s; at most {} are run", n, from, to, kMaxSweepRates);
   return "";
 }
 

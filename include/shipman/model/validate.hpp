@@ -33,6 +33,9 @@ struct WrittenAs {
 /// many values as speeds, the approach speed inside the EHP table...). Empty: valid.
 std::vector<InputProblem> validate(const ShipData& ship, const WrittenAs& written = {});
 
+/// The most rudder settings of one way of a spiral (DSM1 down to DSM4) validate() lets run.
+inline constexpr double kMaxSpiralSteps = 1000;
+
 /// Every problem of a maneuver specification for `ship`: rudder angles non-zero (turning
 /// parameters positive) and within steering.max_angle, zig-zag angles and duration
 /// positive, the spiral's DSM decreasing with DSMD dividing them, the reverse spiral's

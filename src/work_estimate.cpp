@@ -1,0 +1,103 @@
+#include "shipman/work_estimate.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+
+#include "shipman/core/state.hpp"
+#include "shipman/maneuver/maneuvers.hpp"
+
+namespace shipman {
+namespace {
+
+/// One group of runs: how many, each up to how long, whether their histories are written.
+struct Group {
+  double runs = 0;
+  double seconds_each = 0;
+  bool written = false;  ///< CSV and results.json history (turning circles, zig-zags, pull-outs...)
+  bool in_json = false;  ///< a results.json history
+  std::string what;
+  std::string key;
+  bool kept = false;  ///< in results.json even when a study drops the histories (pull-outs)
+};
+
+}  // namespace
+
+HistoryRowBytes history_row_bytes() { return {}; }
+
+WorkEstimate estimate_work(const PredictionSpec& spec, const PredictionOptions& options) {
+  std::vector<Group> groups;
+  const double turns = 2.0 * static_cast<double>(spec.turning_parameter_rudders.size());
+  groups.push_back({turns, spec.turning_time_limit, false, false, "turns", "maneuvers.turning_time_limit_s"});
+  groups.push_back({static_cast<double>(spec.turning_circle_rudders.size()), spec.turning_time_limit, true, true,
+                    "turning circles", "maneuvers.turning_time_limit_s"});
+  for (std::size_t i = 0; i < spec.zigzags.size(); ++i)
+    groups.push_back({1, spec.zigzags[i].duration, true, true, "zig-zag",
+                      fmt::format("maneuvers.zigzag[{}].duration_s", i)});
+  if (spec.spiral) {
+    const SpiralSpec& s = *spec.spiral;
+    double steps = 0;
+    for (std::size_t i = 0; i < 3; ++i) steps += std::round((s.dsm[i] - s.dsm[i + 1]) / s.dsmd[i]);
+    groups.push_back({2 * steps + 1, s.max_step_time.value_or(s.step_time_cap), true, false, "spiral steps",
+                      s.max_step_time ? "maneuvers.spiral.max_step_time_s" : "maneuvers.spiral.dsmd_deg"});
+  }
+  groups.push_back({static_cast<double>(spec.pull_out_rudders.size()), spec.pull_out_turn_time + spec.pull_out_decay_time,
+                    true, true, "pull-outs", "maneuvers.pull_out_rudder_deg", true});
+  if (spec.reverse_spiral)
+    groups.push_back({static_cast<double>(spec.reverse_spiral->yaw_rates.size()), spec.reverse_spiral->max_time, true,
+                      false, "reverse-spiral points", "maneuvers.reverse_spiral.step_deg_s"});
+  if (spec.imo) {  // src/imo_runs.cpp: two turns, two initial turns, four zig-zags
+    groups.push_back({2, 20000, false, false, "IMO turns", "maneuvers.imo"});
+    groups.push_back({2, 2000, false, false, "IMO initial turns", "maneuvers.imo"});
+    groups.push_back({4, 1500, false, false, "IMO zig-zags", "maneuvers.imo"});
+  }
+
+  const IntegratorOptions& io = options.integrator;
+  const bool classic = io.kind == IntegratorKind::Classic;
+  const double sample_interval = classic ? io.classic_step : std::min(io.max_step, 1.0);
+  const HistoryRowBytes row = history_row_bytes();
+  WorkEstimate w;
+  double largest = -1;
+  double json_rows = 0, csv_rows = 0, kept_rows = 0;
+  for (const Group& g : groups) {
+    if (!(g.runs > 0)) continue;
+    const double seconds = g.runs * g.seconds_each;
+    const double samples = g.runs * (std::floor(g.seconds_each / sample_interval) + 2);
+    w.runs += static_cast<std::size_t>(g.runs);
+    w.simulated_time += seconds;
+    w.samples += samples;
+    if (g.written) csv_rows += samples;
+    if (g.in_json) json_rows += samples;
+    if (g.kept) kept_rows += samples;
+    if (seconds > largest) {
+      largest = seconds;
+      w.dominant = g.runs == 1 ? fmt::format("a {} of up to {:g} s", g.what, g.seconds_each)
+                               : fmt::format("{:g} {} of up to {:g} s each", g.runs, g.what, g.seconds_each);
+      w.dominant_key = g.key;
+    }
+  }
+  w.memory_bytes = w.samples * static_cast<double>(sizeof(Sample)) + json_rows * row.json_in_memory;
+  constexpr double kResultsJsonBase = 40e3;  // results.json without histories (tables, IMO, spiral points)
+  w.results_json_bytes = kResultsJsonBase + json_rows * row.json;
+  w.results_json_without_histories_bytes = kResultsJsonBase + kept_rows * row.json;
+  w.output_bytes = w.results_json_bytes + csv_rows * row.csv;
+  return w;
+}
+
+std::string byte_text(double bytes) {
+  if (bytes >= 1e12) return fmt::format("{:.1f} TB", bytes / 1e12);
+  if (bytes >= 1e9) return fmt::format("{:.1f} GB", bytes / 1e9);
+  if (bytes >= 1e6) return fmt::format("{:.0f} MB", bytes / 1e6);
+  if (bytes >= 1e3) return fmt::format("{:.0f} kB", bytes / 1e3);
+  return fmt::format("{:.0f} bytes", bytes);
+}
+
+std::string work_problem(const WorkEstimate& w, double memory_limit_bytes) {
+  if (w.memory_bytes <= memory_limit_bytes) return "";
+  return fmt::format("the histories could take up to {} of memory ({:.3g} samples over {:.3g} s simulated, mostly {}), "
+                     "above the limit of {}; make the step larger or the maneuvers shorter (or raise the limit, "
+                     "docs/cli.md#work-and-memory-bounds)",
+                     byte_text(w.memory_bytes), w.samples, w.simulated_time, w.dominant, byte_text(memory_limit_bytes));
+}
+
+}  // namespace shipman
