@@ -14,7 +14,7 @@
 #include "shipman/core/units.hpp"
 #include "shipman/io/names.hpp"
 #include "shipman/study/results.hpp"
-#include "study/toml_path.hpp"
+#include "io/toml_path.hpp"
 #include "study_text.hpp"
 
 namespace shipman {
