@@ -21,7 +21,7 @@ namespace shipman {
 namespace {
 
 using study_text::csv_field;
-using study_detail::dimension_of;
+using toml_path::dimension_of;
 
 std::string number(double v) { return fmt::format("{}", v); }
 std::string number(const std::optional<double>& v) { return v ? number(*v) : std::string(); }
