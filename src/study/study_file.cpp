@@ -308,9 +308,6 @@ Study parse_study(std::string_view text, const std::string& name, const std::fil
   const std::vector<GridAxis> axes = read_grid(P, root, base_table);
   std::vector<Sampled> sampled;
   const bool monte_carlo = read_monte_carlo(P, root, base_table, study, sampled);
-  if (monte_carlo && (!named.empty() || !axes.empty()))
-    P.add(line_of(*root.get("monte_carlo")), "monte_carlo",
-          "a Monte-Carlo study cannot also have [[case]] or [[grid]] (run them as separate studies)");
   // A Monte-Carlo study with problems above is not sampled; named cases and grid points
   // are still built, so that their problems are reported together with those above.
   if (monte_carlo) P.throw_if_any();
@@ -320,39 +317,15 @@ Study parse_study(std::string_view text, const std::string& name, const std::fil
   auto add_case = [&](const std::string& cname, CaseRole role, const std::vector<Override>& ov) {
     study.cases.push_back(build_case(c, study.cases.size(), cname, role, ov, problems));
   };
-  if (monte_carlo) {
-    study.kind = "monte_carlo";
-    auto sampled_override = [&](const Sampled& s, double v) {
-      if (s.unit.empty()) return make_override(s.key, s.path, toml::value<double>(v), s.line);
-      return make_override(s.key, s.path, toml::value<std::string>(fmt::format("{} {}", v, s.unit)), s.line);
-    };
-    for (const Sampled& s : sampled) {
-      const std::string u = s.unit.empty() ? "" : " " + s.unit;
-      study.sampling.push_back(s.normal ? fmt::format("{}: normal, mean {}{}, sd {}{}", s.key, s.mean, u, s.spread, u)
-                                        : fmt::format("{}: uniform, {}{} to {}{}", s.key, s.lo, u, s.hi, u));
-    }
-    std::vector<Override> nominal;
-    for (const Sampled& s : sampled) nominal.push_back(sampled_override(s, s.mean));
-    add_case("nominal", CaseRole::Nominal, nominal);
-    if (!problems.empty()) throw InputError(problems);
-    for (std::size_t k = 1; k <= study.sample_count; ++k) {
-      StudyRandom rng(*study.seed, k);
-      std::vector<Override> ov;
-      for (const Sampled& s : sampled) {
-        const double v = s.normal ? s.mean + s.spread * rng.normal() : s.lo + (s.hi - s.lo) * rng.uniform();
-        ov.push_back(sampled_override(s, v));
-      }
-      std::vector<InputProblem> sample_problems;
-      study.cases.push_back(build_case(c, k, fmt::format("sample {}", k), CaseRole::Sample, ov, sample_problems));
-      if (!sample_problems.empty()) {
-        std::string why = "inputs rejected by the ship-file loader:";
-        for (const auto& p : sample_problems) why += " " + p.key + ": " + p.message + ";";
-        why.pop_back();
-        study.cases.back().invalid = why;
-      }
-    }
-  } else {
-    // Grid points (row-major: the first axis varies slowest), crossed with the named cases.
+  // The points: named cases, grid points, or both crossed (row-major: the first axis
+  // varies slowest).
+  struct Point {
+    std::string name;
+    CaseRole role;
+    std::vector<Override> overrides;
+  };
+  std::vector<Point> points_list;
+  {
     double total = std::max<std::size_t>(named.size(), 1);
     for (const GridAxis& ax : axes) total *= static_cast<double>(ax.values.size());
     if (total > 1e6) {
@@ -379,16 +352,15 @@ Study parse_study(std::string_view text, const std::string& name, const std::fil
     };
     if (named.empty() && axes.empty()) {
       study.kind = "base";
-      add_case("base", CaseRole::Base, {});
     } else if (axes.empty()) {
       study.kind = "cases";
-      for (const NamedCase& nc : named) add_case(nc.name, CaseRole::Named, nc.overrides);
+      for (const NamedCase& nc : named) points_list.push_back({nc.name, CaseRole::Named, nc.overrides});
     } else if (named.empty()) {
       study.kind = "grid";
       for (const auto& p : points) {
         std::vector<Override> ov;
         for (const Override* o : p) ov.push_back(make_override(o->key, o->path, o->value(), o->line));
-        add_case(point_name(p), CaseRole::Grid, ov);
+        points_list.push_back({point_name(p), CaseRole::Grid, std::move(ov)});
       }
     } else {
       study.kind = "cases x grid";
@@ -397,9 +369,75 @@ Study parse_study(std::string_view text, const std::string& name, const std::fil
           std::vector<Override> ov;
           for (const Override& o : nc.overrides) ov.push_back(make_override(o.key, o.path, o.value(), o.line));
           for (const Override* o : p) ov.push_back(make_override(o->key, o->path, o->value(), o->line));
-          add_case(nc.name + ": " + point_name(p), CaseRole::Named, ov);
+          points_list.push_back({nc.name + ": " + point_name(p), CaseRole::Named, std::move(ov)});
         }
     }
+  }
+  if (monte_carlo) {
+    // Monte-Carlo around each point (docs/study.md section 3.4): the nominal case and
+    // `count` samples per named case or grid point, sample k drawing from StudyRandom(seed, k)
+    // at every point (common random numbers).
+    const bool combined = !points_list.empty();
+    if (!combined) points_list.push_back({"", CaseRole::Base, {}});
+    study.kind = combined ? "monte_carlo x " + study.kind : "monte_carlo";
+    const double total = static_cast<double>(points_list.size()) * (static_cast<double>(study.sample_count) + 1);
+    if (total > 1e6)
+      P.add(line_of(*root.get("monte_carlo")), "monte_carlo.count",
+            fmt::format("{} points x ({} samples + the nominal case) = {:.0f} cases; at most 1000000", points_list.size(),
+                        study.sample_count, total));
+    for (const Sampled& s : sampled)
+      for (const Point& pt : points_list)
+        if (std::any_of(pt.overrides.begin(), pt.overrides.end(), [&](const Override& o) { return o.key == s.key; })) {
+          P.add(s.line, s.key,
+                fmt::format("sampled by [monte_carlo] and set by {} \"{}\": a key is either set by the cases and grid or "
+                            "sampled around them, not both",
+                            pt.role == CaseRole::Grid ? "the grid point" : "the case", pt.name));
+          break;
+        }
+    P.throw_if_any();
+    auto sampled_override = [&](const Sampled& s, double v) {
+      if (s.unit.empty()) return make_override(s.key, s.path, toml::value<double>(v), s.line);
+      return make_override(s.key, s.path, toml::value<std::string>(fmt::format("{} {}", v, s.unit)), s.line);
+    };
+    for (const Sampled& s : sampled) {
+      const std::string u = s.unit.empty() ? "" : " " + s.unit;
+      study.sampling.push_back(s.normal ? fmt::format("{}: normal, mean {}{}, sd {}{}", s.key, s.mean, u, s.spread, u)
+                                        : fmt::format("{}: uniform, {}{} to {}{}", s.key, s.lo, u, s.hi, u));
+    }
+    for (const Point& pt : points_list) {
+      const std::string prefix = pt.name.empty() ? "" : pt.name + ": ";
+      auto with_point = [&](std::vector<Override> drawn) {
+        std::vector<Override> ov;
+        for (const Override& o : pt.overrides) ov.push_back(make_override(o.key, o.path, o.value(), o.line));
+        for (Override& o : drawn) ov.push_back(std::move(o));
+        return ov;
+      };
+      std::vector<Override> nominal;
+      for (const Sampled& s : sampled) nominal.push_back(sampled_override(s, s.mean));
+      add_case(prefix + "nominal", CaseRole::Nominal, with_point(std::move(nominal)));
+      if (!problems.empty()) break;
+      for (std::size_t k = 1; k <= study.sample_count; ++k) {
+        StudyRandom rng(*study.seed, k);
+        std::vector<Override> ov;
+        for (const Sampled& s : sampled) {
+          const double v = s.normal ? s.mean + s.spread * rng.normal() : s.lo + (s.hi - s.lo) * rng.uniform();
+          ov.push_back(sampled_override(s, v));
+        }
+        std::vector<InputProblem> sample_problems;
+        study.cases.push_back(build_case(c, study.cases.size(), fmt::format("{}sample {}", prefix, k), CaseRole::Sample,
+                                         with_point(std::move(ov)), sample_problems));
+        if (!sample_problems.empty()) {
+          std::string why = "inputs rejected by the ship-file loader:";
+          for (const auto& p : sample_problems) why += " " + p.key + ": " + p.message + ";";
+          why.pop_back();
+          study.cases.back().invalid = why;
+        }
+      }
+    }
+  } else if (points_list.empty()) {
+    add_case("base", CaseRole::Base, {});
+  } else {
+    for (const Point& pt : points_list) add_case(pt.name, pt.role, pt.overrides);
   }
   if (P.any() || !problems.empty()) {
     std::vector<InputProblem> all = P.list();

@@ -79,10 +79,17 @@ struct SweptInput {
 };
 
 std::vector<SweptInput> swept_inputs(const StudyResults& r) {
+  // Monte-Carlo around cases or a grid: the points' inputs only (the sampling lines are
+  // "KEY: distribution ...").
+  std::vector<std::string> sampled;
+  if (monte_carlo(r.kind) && r.kind != "monte_carlo")
+    for (const auto& line : r.sampling) sampled.push_back(line.substr(0, line.find(": ")));
   std::vector<std::string> keys;
   for (const auto& c : r.cases)
     for (const auto& i : c.inputs)
-      if (std::find(keys.begin(), keys.end(), i.key) == keys.end()) keys.push_back(i.key);
+      if (std::find(keys.begin(), keys.end(), i.key) == keys.end() &&
+          std::find(sampled.begin(), sampled.end(), i.key) == sampled.end())
+        keys.push_back(i.key);
   std::vector<SweptInput> out;
   for (const auto& k : keys) {
     SweptInput s;
@@ -129,7 +136,7 @@ std::string imo_limit_legend(const std::string& metric) {
 /// turn or the first turn, the first zig-zag, the spiral loop, C) and every IMO value;
 /// for Monte-Carlo the histograms' parameters.
 std::vector<std::string> response_metrics(const StudyResults& r, const std::vector<std::string>& histograms) {
-  if (r.kind == "monte_carlo") return histograms;
+  if (monte_carlo(r.kind)) return histograms;
   std::vector<std::string> all;
   for (const auto& c : r.cases)
     for (const auto& [n, v] : c.metrics)
@@ -168,13 +175,15 @@ std::optional<Figure> response_figure(const StudyResults& r, const std::vector<S
                                       const std::string& metric, bool length_varied) {
   const SweptInput& X = swept[axis];
   const study_text::Display shown = study_text::display_of(metric, r.display);
-  const bool mc = r.kind == "monte_carlo";
+  const bool mc = r.kind == "monte_carlo";  // alone; around cases or a grid: `around`
   struct Group {
     std::string label;
     std::optional<double> colour_value;
     std::vector<std::pair<double, double>> points;  // x, y
     std::vector<std::pair<double, double>> limits;  // x, limit
+    std::vector<std::pair<double, double>> samples;  // Monte-Carlo around the points: x, y
   };
+  const bool around = monte_carlo(r.kind) && !mc;
   std::vector<Group> groups;
   std::vector<const SweptInput*> others;
   if (!mc)
@@ -199,10 +208,12 @@ std::optional<Figure> response_figure(const StudyResults& r, const std::vector<S
       groups.push_back({label, others.size() == 1 ? others[0]->values[i] : std::nullopt, {}, {}});
       g = groups.end() - 1;
     }
-    if (y) {
+    if (y && around && c.role == CaseRole::Sample) {
+      g->samples.emplace_back(*x, *y * shown.factor);
+    } else if (y) {
       g->points.emplace_back(*x, *y * shown.factor);
       ++points;
-      if (c.role == CaseRole::Nominal) nominal = std::make_pair(*x, *y * shown.factor);
+      if (c.role == CaseRole::Nominal && mc) nominal = std::make_pair(*x, *y * shown.factor);
     }
     if (limit) g->limits.emplace_back(*x, *limit);
   }
@@ -237,6 +248,21 @@ std::optional<Figure> response_figure(const StudyResults& r, const std::vector<S
       l.y.push_back(y);
       xs.add(x);
       ys.add(y);
+    }
+    if (!g.samples.empty()) {
+      PlotLine dots;
+      dots.color = colour;
+      dots.series = true;
+      dots.symbol = "●";
+      dots.symbol_scale = 0.3;
+      dots.draw_line = false;
+      if (k == 0) dots.legend = "samples (line: the nominal cases)";
+      for (const auto& [x, y] : g.samples) {
+        dots.x.push_back(x);
+        dots.y.push_back(y);
+        ys.add(y);
+      }
+      f.lines.push_back(std::move(dots));
     }
     if (!l.x.empty()) f.lines.push_back(std::move(l));
   }
@@ -620,7 +646,7 @@ std::string study_html_report(const StudyResults& r, const std::vector<HtmlPlot>
   line("<p class=\"meta\">" +
        esc(fmt::format("Study file {}; base ship {} (\"{}\"). {}: {} case{}, {} ok, {} failed, {} invalid.", r.file, r.base_file,
                        r.ship_title,
-                       r.kind == "monte_carlo" ? fmt::format("Monte-Carlo, {} samples and the nominal case, seed {}", r.sample_count,
+                       monte_carlo(r.kind) ? fmt::format("{}: Monte-Carlo, {} samples and the nominal case, seed {}", r.kind, r.sample_count,
                                                             r.seed.value_or(0))
                                                : r.kind,
                        r.cases.size(), r.cases.size() == 1 ? "" : "s", ok, failed, invalid)) +
@@ -746,12 +772,12 @@ StudyPlots write_study_plots(const StudyResults& r, const std::filesystem::path&
       const std::vector<std::string> histograms = r.histograms.empty() ? default_histograms(r) : r.histograms;
       bool length_varied = false;
       for (const SweptInput& s : swept) length_varied |= s.column.key.rfind("particulars.", 0) == 0;
-      const std::size_t inputs = r.kind == "monte_carlo" ? std::min<std::size_t>(swept.size(), kMonteCarloInputs) : swept.size();
+      const std::size_t inputs = monte_carlo(r.kind) ? std::min<std::size_t>(swept.size(), kMonteCarloInputs) : swept.size();
       for (std::size_t k = 0; k < inputs; ++k)
         for (const auto& m : response_metrics(r, histograms))
           if (auto f = response_figure(r, swept, k, m, length_varied)) figures.push_back(std::move(*f));
       for (Figure& f : overlay_figures(r, swept)) figures.push_back(std::move(f));
-      if (r.kind == "monte_carlo") {
+      if (r.kind == "monte_carlo") {  // around cases or a grid: the measures against the points instead
         for (const auto& m : histograms) {
           if (auto f = histogram_figure(r, m)) figures.push_back(std::move(*f));
           else out.problem += fmt::format("{}no histogram of \"{}\": not a parameter measured by two samples or more",

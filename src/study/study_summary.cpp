@@ -188,22 +188,28 @@ std::optional<double> input_number(const StudyInput& i, const InputColumn& col) 
   return *i.value * *from / *to;
 }
 
-std::vector<MetricStatistics> study_statistics(const StudyResults& r) {
+bool monte_carlo(const std::string& kind) { return kind.rfind("monte_carlo", 0) == 0; }
+
+namespace {
+/// The statistics of `cases` (one point's, in index order).
+std::vector<MetricStatistics> statistics_of(const std::vector<const CaseResult*>& cases, const std::vector<std::string>& metrics,
+                                            const std::string& point) {
   std::vector<MetricStatistics> out;
   const CaseResult* nominal = nullptr;
   bool any_sample = false;
-  for (const auto& c : r.cases) {
-    if (c.role == CaseRole::Nominal) nominal = &c;
-    if (c.role == CaseRole::Sample) any_sample = true;
+  for (const CaseResult* c : cases) {
+    if (c->role == CaseRole::Nominal) nominal = c;
+    if (c->role == CaseRole::Sample) any_sample = true;
   }
   if (!any_sample) return out;
-  for (const auto& name : columns(r).metrics) {
+  for (const auto& name : metrics) {
     MetricStatistics s;
+    s.point = point;
     s.name = name;
     std::vector<double> v;
-    for (const auto& c : r.cases) {
-      if (c.role != CaseRole::Sample) continue;
-      if (const auto* m = find_metric(c, name); m && *m) v.push_back(**m);
+    for (const CaseResult* c : cases) {
+      if (c->role != CaseRole::Sample) continue;
+      if (const auto* m = find_metric(*c, name); m && *m) v.push_back(**m);
     }
     if (nominal)
       if (const auto* m = find_metric(*nominal, name)) s.nominal = *m;
@@ -223,6 +229,25 @@ std::vector<MetricStatistics> study_statistics(const StudyResults& r) {
       s.max = v.back();
     }
     out.push_back(std::move(s));
+  }
+  return out;
+}
+}  // namespace
+
+std::vector<MetricStatistics> study_statistics(const StudyResults& r) {
+  const auto metrics = columns(r).metrics;
+  // One point (a plain Monte-Carlo), or one per named case or grid point: the cases
+  // p (count + 1) ... p (count + 1) + count, named "POINT: nominal", "POINT: sample k".
+  std::map<std::size_t, std::vector<const CaseResult*>> points;
+  const bool combined = monte_carlo(r.kind) && r.kind != "monte_carlo";
+  for (const auto& c : r.cases) points[combined ? c.index / (r.sample_count + 1) : 0].push_back(&c);
+  std::vector<MetricStatistics> out;
+  for (const auto& [p, cases] : points) {
+    std::string name;
+    if (combined)
+      for (const CaseResult* c : cases)
+        if (c->role == CaseRole::Nominal) name = c->name.substr(0, c->name.size() - std::string(": nominal").size());
+    for (auto& s : statistics_of(cases, metrics, name)) out.push_back(std::move(s));
   }
   return out;
 }
@@ -257,8 +282,10 @@ std::string summary_csv(const StudyResults& r) {
 }
 
 std::string statistics_csv(const StudyResults& r) {
-  std::string out = "metric,n,nominal,mean,sd,p5,p50,p95,min,max\n";
+  const bool combined = monte_carlo(r.kind) && r.kind != "monte_carlo";
+  std::string out = std::string(combined ? "point," : "") + "metric,n,nominal,mean,sd,p5,p50,p95,min,max\n";
   for (const auto& s : study_statistics(r)) {
+    if (combined) out += csv_field(s.point) + ",";
     if (s.n == 0) {
       out += fmt::format("{},0,{},,,,,,,\n", s.name, number(s.nominal));
       continue;
@@ -284,8 +311,10 @@ std::string study_report(const StudyResults& r) {
     failed += c.status == "failed";
     invalid += c.status == "invalid";
   }
-  if (r.kind == "monte_carlo") {
-    line(fmt::format("  KIND         Monte-Carlo: {} samples and the nominal case, seed {}", r.sample_count, r.seed.value_or(0)));
+  if (monte_carlo(r.kind)) {
+    const std::size_t points = r.total_cases / (r.sample_count + 1);
+    line(fmt::format("  KIND         Monte-Carlo: {} samples and the nominal case, seed {}{}", r.sample_count, r.seed.value_or(0),
+                     r.kind == "monte_carlo" ? "" : fmt::format(", around each of {} points ({})", points, r.kind.substr(14))));
     for (std::size_t i = 0; i < r.sampling.size(); ++i)
       line(fmt::format("  {:<12} {}", i == 0 ? "SAMPLED" : "", r.sampling[i]));
   } else {
@@ -298,7 +327,7 @@ std::string study_report(const StudyResults& r) {
   // Inputs and key parameters per case.
   const auto keys = key_columns(cols.metrics);
   const bool per_case = r.cases.size() <= 200;
-  if (per_case && r.kind != "monte_carlo" && !cols.inputs.empty()) {
+  if (per_case && !monte_carlo(r.kind) && !cols.inputs.empty()) {
     line("INPUTS PER CASE (AS WRITTEN IN THE SHIP FILE'S TERMS)");
     line("");
     std::size_t w = 4;
@@ -352,8 +381,18 @@ std::string study_report(const StudyResults& r) {
   }
 
   // Monte-Carlo statistics.
-  const auto stats = study_statistics(r);
-  if (!stats.empty()) {
+  const auto all_stats = study_statistics(r);
+  std::vector<std::string> stat_points;  // one "" for a plain Monte-Carlo
+  for (const auto& s : all_stats)
+    if (stat_points.empty() || stat_points.back() != s.point) stat_points.push_back(s.point);
+  for (const auto& point : stat_points) {
+    std::vector<MetricStatistics> stats;
+    for (const auto& s : all_stats)
+      if (s.point == point) stats.push_back(s);
+    if (!point.empty()) {
+      line("MONTE-CARLO AROUND THE POINT " + point);
+      line("");
+    }
     line(fmt::format("MONTE-CARLO STATISTICS OVER THE SAMPLES THAT MEASURED EACH PARAMETER (N); NOMINAL = EVERY INPUT AT ITS MEAN"));
     line(fmt::format("(LENGTHS IN {}; PERCENTILES LINEAR BETWEEN ORDER STATISTICS; SD WITH N - 1)",
                      display_units(r.display).length.report_name));
@@ -559,7 +598,7 @@ std::vector<std::filesystem::path> write_study_summary(const StudyResults& r, co
   if (r.complete()) {
     files.emplace_back(dir / "summary.csv", summary_csv(r));
     files.emplace_back(dir / "report.txt", study_report(r));
-    if (r.kind == "monte_carlo") files.emplace_back(dir / "statistics.csv", statistics_csv(r));
+    if (monte_carlo(r.kind)) files.emplace_back(dir / "statistics.csv", statistics_csv(r));
   }
   std::vector<std::filesystem::path> written;
   OutputFiles outputs;  // they replace the previous summary together, or not at all

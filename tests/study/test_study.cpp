@@ -580,5 +580,109 @@ TEST(StudySummary, GridOverAQuantityAndACoefficientGivesNumberColumns) {
   EXPECT_DOUBLE_EQ(study_results_from_json(study_json(r), "x").coefficient_scale, 1e-5);
 }
 
+
+// ---------------------------------------------------------------------------------------
+// Monte-Carlo around cases and grid points (issue 11, item 12; docs/study.md section 3.4).
+
+constexpr const char* kAroundGrid = R"(
+[[grid]]
+key = "steering.rate"
+values = ["1 deg/s", "3 deg/s"]
+[monte_carlo]
+count = 3
+seed = 11
+[[monte_carlo.parameter]]
+keys = ["coefficients.YV", "coefficients.NR"]
+distribution = "normal"
+sd_percent = 5
+)";
+
+TEST(StudyFile, MonteCarloAroundEachGridPointWithCommonRandomNumbers) {
+  const Study s = study_from(kAroundGrid);
+  EXPECT_EQ(s.kind, "monte_carlo x grid");
+  ASSERT_EQ(s.cases.size(), 2u * (3 + 1));
+  EXPECT_EQ(s.cases[0].name, "rate=1 deg/s: nominal");
+  EXPECT_EQ(s.cases[0].role, CaseRole::Nominal);
+  EXPECT_EQ(s.cases[3].name, "rate=1 deg/s: sample 3");
+  EXPECT_EQ(s.cases[4].name, "rate=3 deg/s: nominal");
+  EXPECT_EQ(s.cases[5].role, CaseRole::Sample);
+  for (std::size_t k = 0; k < s.cases.size(); ++k) {
+    EXPECT_EQ(s.cases[k].index, k);
+    EXPECT_NEAR(units::deg(s.cases[k].ship.steering.rate), k < 4 ? 1.0 : 3.0, 1e-12) << k;
+  }
+  // Sample k draws the same values at every point, and they are those of a plain
+  // Monte-Carlo with the same seed (StudyRandom(seed, k)).
+  const Study plain = study_from(std::string(kAroundGrid).substr(std::string(kAroundGrid).find("[monte_carlo]")));
+  for (std::size_t k = 1; k <= 3; ++k)
+    for (Coef c : {Coef::YV, Coef::NR}) {
+      EXPECT_DOUBLE_EQ(coefficient(s.cases[k], c), coefficient(s.cases[4 + k], c));
+      EXPECT_DOUBLE_EQ(coefficient(s.cases[k], c), coefficient(plain.cases[k], c));
+    }
+  EXPECT_NE(coefficient(s.cases[1], Coef::YV), coefficient(s.cases[2], Coef::YV));
+}
+
+TEST(StudyFileErrors, MonteCarloAroundCasesChecksKeysAndSize) {
+  // A key set by a case and sampled too.
+  std::string m = problem_of(R"(
+[[case]]
+name = "fast gear"
+set = { steering.rate = "4 deg/s" }
+[monte_carlo]
+count = 2
+[[monte_carlo.parameter]]
+key = "steering.rate"
+distribution = "uniform"
+half_width_percent = 10
+)");
+  EXPECT_NE(m.find("test.toml:11: steering.rate: sampled by [monte_carlo] and set by the case \"fast gear\""), std::string::npos) << m;
+  // The combined size: 11 points x 100001 cases.
+  m = problem_of(R"(
+[[grid]]
+key = "steering.rate"
+start = 1.0
+stop = 2.0
+step = 0.1
+[monte_carlo]
+count = 100000
+[[monte_carlo.parameter]]
+key = "coefficients.YV"
+distribution = "normal"
+sd_percent = 5
+)");
+  EXPECT_NE(m.find("monte_carlo.count: 11 points x (100000 samples + the nominal case) = 1100011 cases; at most 1000000"),
+            std::string::npos)
+      << m;
+}
+
+TEST(StudyRun, MonteCarloAroundAGridHasStatisticsPerPointIndependentOfThreads) {
+  const Study s = study_from(std::string(kQuickManeuvers) + kAroundGrid);
+  StudyRunOptions one, two;
+  one.jobs = 1;
+  two.jobs = 2;
+  const StudyResults a = run_study(s, one), b = run_study(s, two);
+  EXPECT_EQ(statistics_csv(a), statistics_csv(b));
+  EXPECT_EQ(summary_csv(a), summary_csv(b));
+  const std::string csv = statistics_csv(a);
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "point,metric,n,nominal,mean,sd,p5,p50,p95,min,max");
+  const auto stats = study_statistics(a);
+  std::size_t first = 0, second = 0;
+  for (const auto& st : stats) {
+    first += st.point == "rate=1 deg/s";
+    second += st.point == "rate=3 deg/s";
+    if (st.name == "turn_+35_tactical_diameter_m") EXPECT_EQ(st.n, 3u) << st.point;
+  }
+  EXPECT_GT(first, 0u);
+  EXPECT_EQ(first, second);
+  EXPECT_EQ(first + second, stats.size());
+  // The statistics of a point are those of its own samples: the slower gear turns wider.
+  auto mean_td = [&](const std::string& point) {
+    for (const auto& st : stats)
+      if (st.point == point && st.name == "turn_+35_tactical_diameter_m") return st.mean;
+    return 0.0;
+  };
+  EXPECT_GT(mean_td("rate=1 deg/s"), mean_td("rate=3 deg/s"));
+  EXPECT_NE(study_report(a).find("MONTE-CARLO AROUND THE POINT rate=3 deg/s"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace shipman

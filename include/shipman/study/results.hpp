@@ -106,6 +106,7 @@ StudyResults run_study(const Study& study, const StudyRunOptions& options);
 
 /// Statistics of one metric over the Monte-Carlo samples that measured it.
 struct MetricStatistics {
+  std::string point;               ///< Monte-Carlo around cases or a grid: the point's name; else ""
   std::string name;
   std::size_t n = 0;               ///< samples with a value
   std::optional<double> nominal;   ///< the nominal case's value
@@ -114,8 +115,12 @@ struct MetricStatistics {
   double min = 0, max = 0;
 };
 /// For every metric (pass flags included: their mean is the share passing), over the
-/// cases of role Sample in index order. Empty for a study without samples.
+/// cases of role Sample in index order; for Monte-Carlo around cases or a grid point
+/// (kind "monte_carlo x ..."), for each point in turn. Empty for a study without samples.
 std::vector<MetricStatistics> study_statistics(const StudyResults& results);
+
+/// True for a Monte-Carlo study, alone ("monte_carlo") or around cases or a grid.
+bool monte_carlo(const std::string& kind);
 
 /// Percentile q in [0, 1] of sorted values, linear interpolation between order statistics
 /// (position q (n - 1), as NumPy's default).

@@ -77,7 +77,7 @@ struct Study {
   double approach_speed = 0;  ///< the base ship's u0 [m/s]
   /// The base file's model.coefficient_scale: coefficient inputs are numbers in it.
   double coefficient_scale = 1;
-  std::string kind;           ///< "base", "cases", "grid", "cases x grid", "monte_carlo"
+  std::string kind;           ///< "base", "cases", "grid", "cases x grid", "monte_carlo", "monte_carlo x grid" ...
   std::optional<std::uint64_t> seed;  ///< Monte-Carlo
   std::size_t sample_count = 0;       ///< Monte-Carlo samples (cases = samples + 1 nominal)
   std::vector<std::string> sampling;  ///< Monte-Carlo: one line per sampled input, for the report
