@@ -135,8 +135,9 @@ std::string imo_limit_legend(const std::string& metric) {
 /// The measures drawn against the inputs: the report's key parameters (the 35 deg port
 /// turn or the first turn, the first zig-zag, the spiral loop, C) and every IMO value;
 /// for Monte-Carlo the histograms' parameters.
-std::vector<std::string> response_metrics(const StudyResults& r, const std::vector<std::string>& histograms) {
-  if (monte_carlo(r.kind)) return histograms;
+std::vector<std::string> response_metrics(const StudyResults& r, const std::vector<std::string>& histograms,
+                                          bool key_measures = false) {
+  if (monte_carlo(r.kind) && !key_measures) return histograms;
   std::vector<std::string> all;
   for (const auto& c : r.cases)
     for (const auto& [n, v] : c.metrics)
@@ -205,7 +206,7 @@ std::optional<Figure> response_figure(const StudyResults& r, const std::vector<S
     }
     auto g = std::find_if(groups.begin(), groups.end(), [&](const Group& q) { return q.label == label; });
     if (g == groups.end()) {
-      groups.push_back({label, others.size() == 1 ? others[0]->values[i] : std::nullopt, {}, {}});
+      groups.push_back({label, others.size() == 1 ? others[0]->values[i] : std::nullopt, {}, {}, {}});
       g = groups.end() - 1;
     }
     if (y && around && c.role == CaseRole::Sample) {
@@ -666,7 +667,7 @@ std::string study_html_report(const StudyResults& r, const std::vector<HtmlPlot>
   std::vector<InputColumn> columns;
   for (const auto& k : keys) columns.push_back(input_column(r, k));
   std::vector<std::string> measures;
-  for (const auto& m : response_metrics(StudyResults{.kind = "cases", .cases = r.cases}, {}))
+  for (const auto& m : response_metrics(r, {}, true))
     if (m.rfind("imo_", 0) != 0) measures.push_back(m);
   const bool imo = std::any_of(r.cases.begin(), r.cases.end(), [](const CaseResult& c) { return metric_of(c, "imo_all_pass").has_value(); });
   line("<section id=\"cases\"><h2>Cases and key measures</h2>");
@@ -691,7 +692,7 @@ std::string study_html_report(const StudyResults& r, const std::vector<HtmlPlot>
     std::vector<std::string> row{std::to_string(c.index), c.name, c.status};
     for (const auto& col : columns) {
       const StudyInput* i = input_of(c, col.key);
-      row.push_back(!i ? "" : col.numeric ? fmt::format("{}", *input_number(*i, col)) : i->text);
+      row.push_back(!i ? "" : col.numeric ? fmt::format("{:.6g}", *input_number(*i, col)) : i->text);
     }
     for (const auto& m : measures) {
       const auto v = metric_of(c, m);
@@ -731,13 +732,17 @@ std::string study_html_report(const StudyResults& r, const std::vector<HtmlPlot>
       if (st.n == 0 || ends_with(st.name, "_limit")) continue;
       const auto d = study_text::display_of(st.name, r.display);
       const bool pass = ends_with(st.name, "_pass");
-      auto v = [&](double x) { return H::num(x * d.factor, pass ? 3 : 3); };
-      srows.push_back({st.name, pass ? "share passing" : d.unit, H::num(st.nominal ? std::optional(*st.nominal * d.factor) : std::nullopt, 3),
-                       v(st.mean), v(st.sd), v(st.p5), v(st.p50), v(st.p95), std::to_string(st.n)});
+      auto v = [&](double x) { return H::num(x * d.factor, 3); };
+      srows.push_back({});
+      if (!st.point.empty()) srows.back().push_back(st.point);
+      const std::vector<std::string> cells{st.name, pass ? "share passing" : d.unit, H::num(st.nominal ? std::optional(*st.nominal * d.factor) : std::nullopt, 3),
+                       v(st.mean), v(st.sd), v(st.p5), v(st.p50), v(st.p95), std::to_string(st.n)};
+      srows.back().insert(srows.back().end(), cells.begin(), cells.end());
     }
-    out += H::table({H::th("parameter"), H::th("unit"), H::th("nominal"), H::th("mean"), H::th("sd"), H::th("p5"), H::th("p50"),
-                     H::th("p95"), H::th("n")},
-                    srows, "", "Over the samples that measured each parameter (n); sd with n − 1; percentiles linear between order statistics");
+    std::vector<std::string> shead;
+    if (!stats.front().point.empty()) shead.push_back(H::th("point"));
+    for (const char* h : {"parameter", "unit", "nominal", "mean", "sd", "p5", "p50", "p95", "n"}) shead.push_back(H::th(h));
+    out += H::table(shead, srows, "", "Over the samples that measured each parameter (n); sd with n − 1; percentiles linear between order statistics");
     line("</section>");
   }
   for (const auto& [id, heading] : sections) {

@@ -669,7 +669,9 @@ TEST(StudyRun, MonteCarloAroundAGridHasStatisticsPerPointIndependentOfThreads) {
   for (const auto& st : stats) {
     first += st.point == "rate=1 deg/s";
     second += st.point == "rate=3 deg/s";
-    if (st.name == "turn_+35_tactical_diameter_m") EXPECT_EQ(st.n, 3u) << st.point;
+    if (st.name == "turn_+35_tactical_diameter_m") {
+      EXPECT_EQ(st.n, 3u) << st.point;
+    }
   }
   EXPECT_GT(first, 0u);
   EXPECT_EQ(first, second);
