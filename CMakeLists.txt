@@ -59,6 +59,7 @@ set(SHIPMAN_ENGINE_SOURCES
   src/core/state.cpp
   src/core/atomic_file.cpp
   src/core/heap_tuning.cpp
+  src/core/provenance.cpp
   src/model/coefficients.cpp
   src/model/abkowitz.cpp
   src/model/validate.cpp
@@ -114,9 +115,15 @@ target_compile_features(shipman_engine PUBLIC cxx_std_20)
 target_include_directories(shipman_engine
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
+# The version outputs record (docs/results.md "provenance"): project(VERSION) is its one source.
+set_property(SOURCE src/core/provenance.cpp APPEND PROPERTY COMPILE_DEFINITIONS SHIPMAN_VERSION="${PROJECT_VERSION}")
+# SHA-256 of the input files (Debian nettle-dev): a plain library name, so that the
+# exported static engine asks its users to link -lnettle.
+find_library(SHIPMAN_NETTLE_LIBRARY nettle REQUIRED)
+find_path(SHIPMAN_NETTLE_INCLUDE nettle/sha2.h REQUIRED)
 target_link_libraries(shipman_engine
   PUBLIC nlohmann_json::nlohmann_json
-  PRIVATE tomlplusplus::tomlplusplus fmt::fmt
+  PRIVATE nettle tomlplusplus::tomlplusplus fmt::fmt
           $<BUILD_INTERFACE:Eigen3::Eigen> $<BUILD_INTERFACE:Boost::boost> $<BUILD_INTERFACE:shipman_warnings>)
 
 add_library(shipman_plots STATIC ${SHIPMAN_PLOTS_SOURCES})

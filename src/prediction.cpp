@@ -51,6 +51,8 @@ Prediction predict(const ShipData& ship, const PredictionSpec& spec,
   for (auto& q : problems) q.file = source_file;
   if (!problems.empty()) throw InputError(problems);
   Prediction p;
+  p.provenance = current_provenance();
+  p.provenance.input_file = source_file;
   p.ship = ship;
   p.spec = spec;
   p.options = options;

@@ -11,6 +11,7 @@ add_executable(shipman_tests
   unit/test_output_set.cpp
   unit/test_validate.cpp
   unit/test_xfit_speeds.cpp
+  unit/test_provenance.cpp
   golden/test_xfit.cpp
   golden/test_stability.cpp
   golden/test_turning.cpp
@@ -126,6 +127,7 @@ foreach(case_regex
   add_test(NAME cli.study.bad.${case}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh ${SHIPMAN_EXE} ${CMAKE_CURRENT_SOURCE_DIR}/study/bad/${case}.toml "${regex}" study)
 endforeach()
+add_test(NAME cli.provenance COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/provenance.sh ${SHIPMAN_EXE} ${MARINER})
 add_test(NAME cli.study.jobs_shards_merge
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study/cli_study.sh ${SHIPMAN_EXE} ${CMAKE_CURRENT_SOURCE_DIR}/study/small_monte_carlo.toml)
 

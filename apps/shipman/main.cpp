@@ -12,6 +12,7 @@
 
 #include "shipman/core/errors.hpp"
 #include "shipman/core/heap_tuning.hpp"
+#include "shipman/core/provenance.hpp"
 #include "shipman/core/units.hpp"
 #include "shipman/io/names.hpp"
 #include "shipman/io/results_json.hpp"
@@ -209,6 +210,7 @@ int run_predict(const PredictArgs& a) {
       throw with_lines(e, file);
     }
   }();
+  p.provenance.input_sha256 = file.sha256;
   for (const auto& w : p.warnings) std::cerr << "shipman: warning: " << w << "\n";
   p.warnings.insert(p.warnings.begin(), file.warnings.begin(), file.warnings.end());
   const bool failed = !failed_runs(p).empty();
@@ -286,7 +288,8 @@ int main(int argc, char** argv) {
                "(turning circle, zig-zag, spiral) from the nonlinear Abkowitz model;\n"
                "the successor of DTMB program XPMC (Strom-Tejsen, 1965)."};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "shipman 0.1.0");
+  app.set_version_flag("--version", "shipman " + std::string(shipman::shipman_version()));
+  shipman::record_command_line(shipman::command_line_of(argc, argv));
 
   PredictArgs a;
   auto* predict_cmd = app.add_subcommand("predict", "Predict the standard maneuvers of a ship and print the report");

@@ -10,6 +10,7 @@
 #include "shipman/analysis/imo.hpp"
 #include "shipman/analysis/stability.hpp"
 #include "shipman/analysis/trajectory_analysis.hpp"
+#include "shipman/core/provenance.hpp"
 #include "shipman/maneuver/maneuvers.hpp"
 #include "shipman/model/ship.hpp"
 #include "shipman/propulsion/xfit.hpp"
@@ -98,6 +99,9 @@ struct ImoResult {
 };
 
 struct Prediction {
+  /// Version, date, recorded command line and the ship file as predict() was given it;
+  /// the file's SHA-256 is the caller's to add (the CLI adds ShipFile::sha256).
+  Provenance provenance;
   ShipData ship;
   PredictionSpec spec;
   PredictionOptions options;

@@ -123,6 +123,24 @@ ordered_json history_json(const Trajectory& trajectory) {
 ordered_json results_json(const Prediction& p) {
   ordered_json j;
   j["shipman_results_version"] = 1;
+  {
+    const Provenance& v = p.provenance;
+    ordered_json o;
+    o["shipman_version"] = v.shipman_version;
+    o["date_utc"] = v.date_utc;
+    o["ship_file"] = v.input_file.empty() ? ordered_json() : ordered_json(v.input_file);
+    o["ship_file_sha256"] = v.input_sha256.empty() ? ordered_json() : ordered_json(v.input_sha256);
+    o["command_line"] = v.command_line.empty() ? ordered_json() : ordered_json(v.command_line);
+    o["integrator"] = name_of(p.options.integrator.kind);
+    if (p.options.integrator.kind == IntegratorKind::Classic) {
+      o["step_s"] = p.options.integrator.classic_step;
+    } else {
+      o["rel_tol"] = p.options.integrator.rel_tol;
+      o["abs_tol"] = p.options.integrator.abs_tol;
+      o["max_step_s"] = p.options.integrator.max_step;
+    }
+    j["provenance"] = o;
+  }
   j["title"] = p.ship.title;
   j["identification"] = p.ship.identification;
   {

@@ -3,6 +3,7 @@
 // library's (shipman/model/validate.hpp), run on what was read and placed at the line of
 // their key. Every problem of the file is reported at once.
 
+#include "shipman/core/provenance.hpp"
 #include "shipman/io/ship_file.hpp"
 
 #include <algorithm>
@@ -491,7 +492,9 @@ ShipFile load_ship_file(const std::filesystem::path& path) {
     throw InputError({{path.string(), 0, "", "cannot open the ship file (does it exist and is it readable?)"}});
   std::ostringstream text;
   text << in.rdbuf();
-  return parse_ship_file(text.str(), path.string());
+  ShipFile file = parse_ship_file(text.str(), path.string());
+  file.sha256 = sha256_hex(text.str());
+  return file;
 }
 
 }  // namespace shipman

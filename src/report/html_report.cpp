@@ -1,4 +1,5 @@
 #include "shipman/report/html_report.hpp"
+#include "shipman/report/text_report.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -243,6 +244,7 @@ std::string html_report(const Prediction& p, const std::vector<HtmlPlot>& plots)
   if (p.spiral || p.reverse_spiral) contents.emplace_back("spiral", "Spiral");
   if (!p.pull_outs.empty()) contents.emplace_back("pull_out", "Pull-out tests");
   if (p.imo) contents.emplace_back("imo", "IMO manoeuvrability criteria");
+  contents.emplace_back("provenance", "Provenance");
   contents.emplace_back("warnings", "Warnings");
 
   page.line("<!DOCTYPE html>");
@@ -580,6 +582,10 @@ std::string html_report(const Prediction& p, const std::vector<HtmlPlot>& plots)
     figures(page, plots, "", placed);
     page.line("</section>");
   }
+  page.line("<section id=\"provenance\"><h2>Provenance</h2><table class=\"provenance\">");
+  for (const auto& [label, value] : provenance_rows(p))
+    page.line("<tr><th>" + esc(label) + "</th><td><code>" + esc(value) + "</code></td></tr>");
+  page.line("</table></section>");
   page.line("<section id=\"warnings\"><h2>Warnings</h2>");
   if (p.warnings.empty()) {
     page.line("<p>None.</p>");

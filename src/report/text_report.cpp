@@ -495,7 +495,31 @@ std::string text_report(const Prediction& p) {
   std::string head = fmt::format("{:<96}\n\nCONTENTS\n\n", p.ship.title);
   if (!p.ship.identification.empty()) head = fmt::format("{}\n{}\n\nCONTENTS\n\n", p.ship.title, p.ship.identification);
   for (const auto& [name, page] : contents) head += fmt::format("  {} PAGE {}\n", dotted(name, 48), page);
+  head += "\nPROVENANCE\n\n";
+  for (const auto& [label, value] : provenance_rows(p)) head += fmt::format("  {:<16}{}\n", label, value);
   return head + "\f\n" + pages.join();
+}
+
+std::string integrator_description(const IntegratorOptions& o) {
+  if (o.kind == IntegratorKind::Classic)
+    return fmt::format("classic (1965) semi-implicit Euler, step_s {:g}", o.classic_step);
+  return fmt::format("adaptive Dormand-Prince 5(4), rel_tol {:g}, abs_tol {:g}, max_step_s {:g}", o.rel_tol,
+                     o.abs_tol, o.max_step);
+}
+
+std::vector<std::pair<std::string, std::string>> provenance_rows(const Prediction& p) {
+  const Provenance& v = p.provenance;
+  std::vector<std::pair<std::string, std::string>> rows;
+  auto add = [&](const char* label, const std::string& value) {
+    if (!value.empty()) rows.emplace_back(label, value);
+  };
+  add("SHIPMAN", v.shipman_version);
+  add("DATE (UTC)", v.date_utc);
+  add("SHIP FILE", v.input_file);
+  add("SHA-256", v.input_sha256);
+  add("COMMAND", v.command_line);
+  add("INTEGRATOR", integrator_description(p.options.integrator));
+  return rows;
 }
 
 }  // namespace shipman

@@ -8,6 +8,7 @@
 // options: study_options.cpp; Monte-Carlo: monte_carlo.cpp; random numbers:
 // study_random.cpp; the TOML reading helpers shared with ship files: io/toml_reader.hpp.
 
+#include "shipman/core/provenance.hpp"
 #include "shipman/study/study.hpp"
 
 #include <algorithm>
@@ -282,6 +283,8 @@ Study parse_study(std::string_view text, const std::string& name, const std::fil
   study.length = base_file.ship.particulars.length_between_perpendiculars;
   study.approach_speed = base_file.ship.approach_speed;
   study.fingerprint = fingerprint(text, base_text);
+  study.file_sha256 = sha256_hex(text);
+  study.base_sha256 = sha256_hex(base_text);
   toml::table base_table = toml::parse(base_text, base_name);
 
   Context c;

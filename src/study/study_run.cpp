@@ -105,6 +105,10 @@ StudyResults run_study(const Study& study, const StudyRunOptions& options) {
   out.ship_title = study.ship_title;
   out.kind = study.kind;
   out.fingerprint = study.fingerprint;
+  out.provenance = current_provenance();
+  out.provenance.input_file = study.file;
+  out.provenance.input_sha256 = study.file_sha256;
+  out.base_sha256 = study.base_sha256;
   out.display = study.display;
   out.length = study.length;
   out.approach_speed = study.approach_speed;

@@ -340,6 +340,18 @@ std::string study_report(const StudyResults& r) {
 nlohmann::ordered_json study_json(const StudyResults& r) {
   nlohmann::ordered_json j;
   j["shipman_study_version"] = 1;
+  {
+    const Provenance& v = r.provenance;
+    auto text = [](const std::string& s) { return s.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(s); };
+    nlohmann::ordered_json o;
+    o["shipman_version"] = v.shipman_version;
+    o["date_utc"] = v.date_utc;
+    o["study_file"] = text(v.input_file);
+    o["study_file_sha256"] = text(v.input_sha256);
+    o["base_file_sha256"] = text(r.base_sha256);
+    o["command_line"] = text(v.command_line);
+    j["provenance"] = o;
+  }
   j["title"] = r.title;
   j["description"] = r.description;
   j["study_file"] = r.file;
@@ -399,6 +411,16 @@ StudyResults study_results_from_json(const nlohmann::ordered_json& j, const std:
     r.ship_title = j.at("ship_title").get<std::string>();
     r.kind = j.at("kind").get<std::string>();
     r.fingerprint = j.at("fingerprint").get<std::string>();
+    if (j.contains("provenance")) {  // absent from the study.json of shipman before 0.1.0's provenance
+      const auto& v = j.at("provenance");
+      auto text = [&](const char* key) { return v.at(key).is_null() ? std::string() : v.at(key).get<std::string>(); };
+      r.provenance.shipman_version = text("shipman_version");
+      r.provenance.date_utc = text("date_utc");
+      r.provenance.input_file = text("study_file");
+      r.provenance.input_sha256 = text("study_file_sha256");
+      r.base_sha256 = text("base_file_sha256");
+      r.provenance.command_line = text("command_line");
+    }
     r.display = parse_name<DisplayUnits>(j.at("report_units").get<std::string>()).value_or(DisplayUnits{});
     r.length = j.at("length_m").get<double>();
     r.approach_speed = j.at("approach_speed_m_s").get<double>();
@@ -448,6 +470,11 @@ StudyResults merge_study_results(const std::vector<std::pair<std::string, StudyR
   std::vector<InputProblem> problems;
   StudyResults out = first;
   out.cases.clear();
+  // The merge is this run: its version, date and command line; the study file and its
+  // SHA-256 are the shards' (the same study, by the fingerprint).
+  out.provenance = current_provenance();
+  out.provenance.input_file = first.provenance.input_file;
+  out.provenance.input_sha256 = first.provenance.input_sha256;
   out.shard_index = 0;
   out.shard_count = 1;
   std::map<std::size_t, std::string> seen;  // index -> source

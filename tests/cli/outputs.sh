@@ -13,7 +13,8 @@ for f in report.txt results.json turning_+35.0.csv zigzag_20_20_starboard.csv sp
   [ -s "$dir/out/$f" ] || fail "missing $f"
 done
 python3 -c "import json,sys; d=json.load(open(sys.argv[1])); assert len(d['turning_parameters'])==16; assert len(d['spiral']['steps'])==53; assert d['zigzags'][0]['first_rudder_deg']==-20" "$dir/out/results.json" || fail "results.json content"
-grep -qiE 'nan|inf' "$dir/out/results.json" "$dir/out"/*.csv && fail "NaN or inf in outputs"
+# Whole words: "provenance" holds the letters n-a-n.
+grep -qiwE 'nan|inf|infinity' "$dir/out/results.json" "$dir/out"/*.csv && fail "NaN or inf in outputs"
 head -1 "$dir/out/spiral.csv" | grep -q 't \[s\],rudder \[deg\]' || fail "CSV header without units"
 ls -a "$dir/out" | grep -q '\.tmp-' && fail "temporary file left behind"
 
@@ -22,7 +23,7 @@ ls -a "$dir/out" | grep -q '\.tmp-' && fail "temporary file left behind"
 [ "$code" -eq 4 ] || fail "divergent ship: expected exit 4, got $code"
 grep -q 'failed' "$dir/div.err" || fail "divergent ship: no failure message"
 python3 -c "import json,sys; d=json.load(open(sys.argv[1])); assert all(r['run']['status']=='failed' for r in d['turning_parameters']); assert all(r['advance_90_m'] is None for r in d['turning_parameters'])" "$dir/div/results.json" || fail "divergent results not marked failed"
-grep -qiE 'nan|inf' "$dir/div/results.json" && fail "NaN in divergent results"
+grep -qiwE 'nan|inf|infinity' "$dir/div/results.json" && fail "NaN in divergent results"
 
 # Unwritable directory: exit 3, previous outputs intact.
 cp "$dir/out/report.txt" "$dir/report.before"

@@ -168,8 +168,9 @@ TEST(StraightStart, IsAnEquilibriumForAnyAsymmetry) {
         neutral.initial_condition = InitialCondition::NeutralRudder;
         const Prediction q = predict(ship, {}, neutral);
         const double y_left = ship.coefficients[Coef::Y0] + ship.coefficients[Coef::YD] * q.initial_rudder;
-        if (std::abs(y_left) > 1e-6)
+        if (std::abs(y_left) > 1e-6) {
           EXPECT_GT(std::abs(model.accelerations(x.u, 0, 0, q.initial_rudder)[1]), 1e-6) << at;
+        }
         ++cases;
       }
   EXPECT_EQ(cases, 75);

@@ -11,6 +11,10 @@ mode=$1; exe=$2; mariner=$3
 here=$(cd "$(dirname "$0")" && pwd)
 dir=$(mktemp -d); trap 'rm -rf "$dir"' EXIT
 fail() { printf 'FAIL: %s\n' "$1"; exit 1; }
+# The reports record the date and the command line (docs/results.md section 3.0): the
+# date is fixed; the COMMAND line, which differs between the runs compared, is ignored.
+export SOURCE_DATE_EPOCH=1700000000
+same_report() { diff -q -I '^  COMMAND ' "$1" "$2" >/dev/null; }
 figures="turning_circle_35 speed_turning zigzag_20_20_starboard zigzag_10_10_starboard speed_zigzag spiral spiral_l_over_r pull_out"
 text_files="report.txt results.json turning_+35.0.csv zigzag_20_20_starboard.csv zigzag_10_10_starboard.csv spiral.csv"
 
@@ -25,7 +29,7 @@ outputs)
     grep -q " $f" "$dir/err" || fail "$f not listed on stderr: $(cat "$dir/err")"
   done
   [ -s "$dir/out/report.html" ] || fail "missing report.html"
-  cmp -s "$dir/out/report.txt" "$dir/stdout.txt" || fail "report.txt differs from the report printed"
+  same_report "$dir/out/report.txt" "$dir/stdout.txt" || fail "report.txt differs from the report printed"
   python3 "$here/check_plots.py" "$dir/out" \
     --expect "turning_circle_35=35° port rudder|35° starboard rudder" \
     --expect "speed_turning=35° port rudder|35° starboard rudder" \
@@ -51,7 +55,7 @@ driver_missing)
     || fail "no clear message: $(cat "$dir/err")"
   grep -q 'report.txt, results.json and the CSV histories were written' "$dir/err" || fail "does not say what was written"
   for f in $text_files; do [ -s "$dir/out/$f" ] || fail "missing $f"; done
-  cmp -s "$dir/out/report.txt" "$dir/stdout.txt" || fail "report.txt incomplete"
+  same_report "$dir/out/report.txt" "$dir/stdout.txt" || fail "report.txt incomplete"
   python3 -c "import json,sys; json.load(open(sys.argv[1]))" "$dir/out/results.json" || fail "results.json not valid"
   ls "$dir/out" | grep -qE '\.(svg|png|pdf|html)$' && fail "plot files written without drivers: $(ls "$dir/out")"
   ;;
@@ -62,7 +66,7 @@ blocked)
   [ "$code" -eq 3 ] || fail "expected exit 3 when spiral.png cannot be written, got $code"
   grep -q 'spiral.png' "$dir/err" || fail "the message does not name the file: $(cat "$dir/err")"
   for f in $text_files; do [ -s "$dir/out/$f" ] || fail "missing $f"; done
-  cmp -s "$dir/out/report.txt" "$dir/stdout.txt" || fail "report.txt incomplete"
+  same_report "$dir/out/report.txt" "$dir/stdout.txt" || fail "report.txt incomplete"
   [ "$(cat "$dir/out/report.html")" = "previous report" ] || fail "report.html was replaced though the plots failed"
   ls -a "$dir/out" | grep -q '\.tmp-' && fail "temporary file left behind: $(ls -a "$dir/out")"
   ;;

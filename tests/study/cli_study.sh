@@ -6,6 +6,10 @@
 set -u
 exe=$1; study=$2
 dir=$(mktemp -d); trap 'rm -rf "$dir"' EXIT
+# Outputs record the date and the command line (docs/results.md section 3.0): the date is
+# fixed, and the command_line lines, which differ between --jobs 1 and 2, are ignored.
+export SOURCE_DATE_EPOCH=1700000000
+same() { diff -q -r -I '"command_line":' "$1" "$2" >/dev/null; }
 fail() { printf 'FAIL: %s\n' "$1"; exit 1; }
 
 "$exe" study "$study" -o "$dir/j1" --jobs 1 2>"$dir/j1.err" || fail "study --jobs 1 exited $?: $(cat "$dir/j1.err")"
@@ -13,17 +17,19 @@ fail() { printf 'FAIL: %s\n' "$1"; exit 1; }
 grep -q 'cases done' "$dir/j1.err" || fail "no progress lines on a non-terminal: $(cat "$dir/j1.err")"
 for f in summary.csv statistics.csv report.txt study.json; do
   [ -s "$dir/j1/$f" ] || fail "missing $f"
-  cmp -s "$dir/j1/$f" "$dir/j2/$f" || fail "$f differs between --jobs 1 and --jobs 2"
+  same "$dir/j1/$f" "$dir/j2/$f" || fail "$f differs between --jobs 1 and --jobs 2"
 done
 n=$(ls "$dir/j1/cases" | wc -l)
 [ "$n" -eq 9 ] || fail "expected 9 case directories, found $n"
-diff -r "$dir/j1/cases" "$dir/j2/cases" >/dev/null || fail "per-case results differ between --jobs 1 and --jobs 2"
+same "$dir/j1/cases" "$dir/j2/cases" || fail "per-case results differ between --jobs 1 and --jobs 2"
 
 for i in 0 1 2; do
   "$exe" study "$study" -o "$dir/s$i" --shard "$i/3" -q || fail "shard $i/3 exited $?"
   [ -e "$dir/s$i/summary.csv" ] && fail "a shard wrote summary.csv"
 done
 "$exe" merge "$dir/s2" "$dir/s0" "$dir/s1" -o "$dir/merged" -q || fail "merge exited $?"
+grep -q '"command_line": "[^"]*merge ' "$dir/merged/study.json" || fail "merged study.json does not record the merge command"
+grep -q '"date_utc": "2023-11-14T22:13:20Z"' "$dir/merged/study.json" || fail "merged study.json ignores SOURCE_DATE_EPOCH"
 for f in summary.csv statistics.csv report.txt; do
   cmp -s "$dir/j1/$f" "$dir/merged/$f" || fail "merged $f differs from the single run's"
 done

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <regex>
 #include <string>
 
@@ -355,6 +356,9 @@ TEST(StudyRun, SummaryDoesNotDependOnTheNumberOfThreads) {
 }
 
 TEST(StudyRun, ShardsMergedGiveExactlyTheSingleRunSummary) {
+  // study.json records the date: fixed here (docs/results.md section 3.0), so that the
+  // merged file equals the single run's byte for byte.
+  setenv("SOURCE_DATE_EPOCH", "1700000000", 1);
   const Study s = quick_monte_carlo(10);
   StudyRunOptions all;
   all.jobs = 2;
@@ -376,6 +380,9 @@ TEST(StudyRun, ShardsMergedGiveExactlyTheSingleRunSummary) {
   EXPECT_EQ(statistics_csv(merged), statistics_csv(single));
   EXPECT_EQ(study_report(merged), study_report(single));
   EXPECT_EQ(study_json(merged).dump(), study_json(round_trip(single)).dump());
+  EXPECT_EQ(study_json(merged).at("provenance").at("date_utc"), "2023-11-14T22:13:20Z");
+  EXPECT_EQ(study_json(merged).at("provenance").at("study_file_sha256").get<std::string>().size(), 64u);
+  unsetenv("SOURCE_DATE_EPOCH");
 
   // A shard missing, a shard twice, another study: refused.
   auto message = [&](const std::vector<std::pair<std::string, StudyResults>>& v) {

@@ -20,6 +20,7 @@ struct ShipFile {
   std::optional<Interpolation> interpolation;  ///< [open_water] interpolation, if given
   std::vector<std::string> warnings;   ///< plausible but suspicious data
   std::map<std::string, int> key_lines;  ///< line of every key read ("open_water.J" -> 41)
+  std::string sha256;                  ///< of the bytes load_ship_file read (empty from parse_ship_file)
 };
 
 /// `e` with the line of each problem filled in from `file.key_lines` where it was unknown

@@ -17,6 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "shipman/core/provenance.hpp"
 #include "shipman/prediction.hpp"
 #include "shipman/study/study.hpp"
 
@@ -74,6 +75,10 @@ struct StudyResults {
   std::size_t total_cases = 0;  ///< cases of the whole study
   unsigned shard_index = 0, shard_count = 1;  ///< which cases these are (1 shard: all)
   std::vector<CaseResult> cases;  ///< sorted by index
+  /// The run (or merge) that wrote these results: version, date, command line; the study
+  /// file with its SHA-256 as input; base_sha256 that of the base ship file.
+  Provenance provenance;
+  std::string base_sha256;
   /// True when `cases` holds every case of the study (a single run or a full merge).
   bool complete() const { return cases.size() == total_cases; }
 };

@@ -85,6 +85,8 @@ struct Study {
   /// Hex digest of the study file and the base ship file (FNV-1a 64): shards of the same
   /// study have the same fingerprint, which `merge_study_results` checks.
   std::string fingerprint;
+  std::string file_sha256;       ///< SHA-256 of the study file's bytes
+  std::string base_sha256;       ///< SHA-256 of the base ship file's bytes
 };
 
 /// Reads and validates a study file and builds every case. Throws InputError listing every
