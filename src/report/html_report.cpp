@@ -584,7 +584,9 @@ std::string html_report(const Prediction& p, const std::vector<HtmlPlot>& plots)
   }
   page.line("<section id=\"provenance\"><h2>Provenance</h2><table class=\"provenance\">");
   for (const auto& [label, value] : provenance_rows(p))
-    page.line("<tr><th>" + esc(label) + "</th><td><code>" + esc(value) + "</code></td></tr>");
+    // Text, not numbers: left-aligned (the page's tables right-align their cells).
+    page.line("<tr><th>" + esc(label) + "</th><td style=\"text-align:left\"><code>" + esc(value) +
+              "</code></td></tr>");
   page.line("</table></section>");
   page.line("<section id=\"warnings\"><h2>Warnings</h2>");
   if (p.warnings.empty()) {
