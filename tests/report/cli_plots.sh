@@ -12,6 +12,10 @@ here=$(cd "$(dirname "$0")" && pwd)
 dir=$(mktemp -d); trap 'rm -rf "$dir"' EXIT
 fail() { printf 'FAIL: %s\n' "$1"; exit 1; }
 snapshot() { (cd "$1" && find . -print0 | sort -z | xargs -0 -I{} sh -c 'if [ -f "{}" ]; then md5sum "{}"; else echo "{}"; fi'); }
+# The reports record the date and the command line (docs/results.md section 3.0): the
+# date is fixed; the COMMAND line, which differs between the runs compared, is ignored.
+export SOURCE_DATE_EPOCH=1700000000
+same_report() { diff -q -I '^  COMMAND ' "$1" "$2" >/dev/null; }
 figures="turning_circle_35 speed_turning zigzag_20_20_starboard zigzag_10_10_starboard speed_zigzag spiral spiral_l_over_r pull_out"
 text_files="report.txt results.json turning_+35.0.csv zigzag_20_20_starboard.csv zigzag_10_10_starboard.csv spiral.csv"
 
@@ -26,7 +30,7 @@ outputs)
     grep -q " $f" "$dir/err" || fail "$f not listed on stderr: $(cat "$dir/err")"
   done
   [ -s "$dir/out/report.html" ] || fail "missing report.html"
-  cmp -s "$dir/out/report.txt" "$dir/stdout.txt" || fail "report.txt differs from the report printed"
+  same_report "$dir/out/report.txt" "$dir/stdout.txt" || fail "report.txt differs from the report printed"
   python3 "$here/check_plots.py" "$dir/out" \
     --expect "turning_circle_35=35° port rudder|35° starboard rudder" \
     --expect "speed_turning=35° port rudder|35° starboard rudder" \
@@ -68,7 +72,7 @@ blocked)
   [ "$code" -eq 3 ] || fail "expected exit 3 when spiral.png is a directory, got $code"
   grep -q 'spiral.png' "$dir/err" || fail "the message does not name the file: $(cat "$dir/err")"
   [ "$(snapshot "$dir/out")" = "$before" ] || fail "the previous set changed"
-  cmp -s "$dir/out/report.txt" "$dir/stdout.txt" || fail "report.txt incomplete"
+  same_report "$dir/out/report.txt" "$dir/stdout.txt" || fail "report.txt incomplete"
   ls -A "$dir" | grep -q 'staging' && fail "staging directory left: $(ls -A "$dir")"
   ;;
 *) fail "unknown mode $mode" ;;

@@ -24,6 +24,7 @@ struct ShipFile {
   /// Keys whose values were set from outside the file, and by what: ("coefficients.NRDOT",
   /// "--set") (shipman/io/ship_overrides.hpp). Problems about them are reported there.
   std::vector<std::pair<std::string, std::string>> set_keys;
+  std::string sha256;                  ///< of the bytes load_ship_file read (empty from parse_ship_file)
 };
 
 /// `e` with the line of each problem filled in from `file.key_lines` where it was unknown
