@@ -61,6 +61,7 @@ set(SHIPMAN_ENGINE_SOURCES
   src/core/heap_tuning.cpp
   src/model/coefficients.cpp
   src/model/abkowitz.cpp
+  src/model/force_terms.cpp
   src/model/validate.cpp
   src/propulsion/open_water.cpp
   src/propulsion/xfit.cpp

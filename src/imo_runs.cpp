@@ -5,6 +5,19 @@
 #include "shipman/prediction.hpp"
 
 namespace shipman {
+namespace {
+
+/// Why a turn's measure at `angle` deg of heading change is missing from a run that completed.
+std::string not_reached(const TurningParameters& p, int angle, const TurningRun& run) {
+  if (!p.rudder_arrival)
+    return fmt::format("the rudder did not reach its command of {:g} deg in the {:.0f} s run", units::deg(run.command),
+                       run.result.t);
+  return fmt::format("the heading did not change {} deg after the rudder reached its command (at t = {:.4g} s) in "
+                     "the {:.0f} s run",
+                     angle, *p.rudder_arrival, run.result.t);
+}
+
+}  // namespace
 
 ImoResult run_imo(const ManeuverContext& ctx, const ShipData& ship, EventLocation location) {
   ImoResult out;
@@ -30,6 +43,8 @@ ImoResult run_imo(const ManeuverContext& ctx, const ShipData& ship, EventLocatio
                       std::nullopt, imo::kTacticalDiameterLimit, how + "; |transfer| at 180 deg"};
     if (t.parameters.tactical_diameter) td.value = *t.parameters.tactical_diameter / L;
     if (!t.run.result.ok()) adv.note = td.note = "maneuver failed: " + t.run.result.message;
+    if (t.run.result.ok() && !adv.value) adv.note = "not assessed: " + how + "; " + not_reached(t.parameters, 90, t.run);
+    if (t.run.result.ok() && !td.value) td.note = "not assessed: " + how + "; " + not_reached(t.parameters, 180, t.run);
     a.criteria.push_back(adv);
     a.criteria.push_back(td);
     out.turns.push_back(std::move(t));
@@ -43,6 +58,10 @@ ImoResult run_imo(const ManeuverContext& ctx, const ShipData& ship, EventLocatio
                      std::nullopt, imo::kInitialTurningLimit,
                      fmt::format("10 deg {} rudder; track distance when the heading has changed 10 deg", side_name[k])};
     if (r.run.result.ok() && r.measures.distance) c.value = *r.measures.distance / L;
+    if (!r.run.result.ok()) c.note = "maneuver failed: " + r.run.result.message;
+    else if (!c.value)
+      c.note = fmt::format("not assessed: 10 deg {} rudder; the heading did not change 10 deg in the {:.0f} s run",
+                           side_name[k], r.run.result.t);
     a.criteria.push_back(c);
     out.initial.push_back(std::move(r));
   }
@@ -60,16 +79,23 @@ ImoResult run_imo(const ManeuverContext& ctx, const ShipData& ship, EventLocatio
         if (!z.run.result.ok() || z.measures.overshoots.size() <= i) return std::nullopt;
         return units::deg(z.measures.overshoots[i]);
       };
+      std::string missing;  // why an overshoot is not assessed
+      if (!z.run.result.ok()) missing = "maneuver failed: " + z.run.result.message;
+      else
+        missing = fmt::format("not assessed: {}; the overshoot was not reached in the {:.0f} s run ({} rudder "
+                              "orders)",
+                              how, spec.duration, z.run.execute_times.size());
+      auto note = [&](std::size_t i, std::string measured) { return overshoot(i) ? measured : missing; };
       if (angle == 10.0) {
         a.criteria.push_back({fmt::format("10/10 zig-zag, {} first: first overshoot", side_name[k]), "5.4.1", "deg",
                               overshoot(0), imo::first_overshoot_limit_10_10(lv),
-                              fmt::format("{}; L/V = {:.1f} s", how, lv)});
+                              note(0, fmt::format("{}; L/V = {:.1f} s", how, lv))});
         a.criteria.push_back({fmt::format("10/10 zig-zag, {} first: second overshoot", side_name[k]), "5.4.2", "deg",
                               overshoot(1), imo::second_overshoot_limit_10_10(lv),
-                              fmt::format("{}; L/V = {:.1f} s", how, lv)});
+                              note(1, fmt::format("{}; L/V = {:.1f} s", how, lv))});
       } else {
         a.criteria.push_back({fmt::format("20/20 zig-zag, {} first: first overshoot", side_name[k]), "5.4.3", "deg",
-                              overshoot(0), imo::kFirstOvershootLimit20_20, how});
+                              overshoot(0), imo::kFirstOvershootLimit20_20, note(0, how)});
       }
       out.zigzags.push_back(std::move(z));
     }
@@ -77,7 +103,8 @@ ImoResult run_imo(const ManeuverContext& ctx, const ShipData& ship, EventLocatio
   // 5.5 Stopping ability needs an astern-thrust model.
   a.criteria.push_back({"stopping ability: track reach", "5.5", "L", std::nullopt, imo::kTrackReachLimit,
                         "not assessed: the crash-stop needs an astern-thrust model, which the Abkowitz "
-                        "coefficients and the ship file do not hold"});
+                        "coefficients and the ship file do not hold",
+                        false});
   return out;
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "shipman/core/errors.hpp"
 #include "shipman/core/units.hpp"
@@ -28,6 +29,17 @@ PredictionSpec standard_1965_spec() {
   return spec;
 }
 
+PredictionSpec trial_spec(const ShipData& ship) {
+  PredictionSpec spec;
+  const double turn = std::min(units::rad(35.0), ship.steering.max_angle);
+  spec.turning_circle_rudders = {turn, -turn};
+  spec.turning_heading_change = units::rad(360.0);
+  spec.turning_time_limit = 2000;
+  const double zig = ship.steering.max_angle >= units::rad(20.0) ? units::rad(20.0) : units::rad(10.0);
+  if (ship.steering.max_angle >= zig) spec.zigzags.push_back({zig, zig, -1, 550.0});
+  return spec;
+}
+
 PredictionOptions classic_1965_options() {
   PredictionOptions o;
   o.integrator.kind = IntegratorKind::Classic;
@@ -43,8 +55,80 @@ AbkowitzModel prediction_model(const Prediction& p) {
                        p.ship.approach_speed, p.ship.scaling);
 }
 
+namespace {
+
+/// "turning circles at 5.0, -5.0 deg rudder; 20.0/20.0 zig-zag; IMO zig-zag (4 runs)".
+std::string maneuver_list(const std::vector<std::string>& names) {
+  const std::string turn = "turning circle at ", rudder = " deg rudder";
+  std::vector<std::string> angles;
+  std::vector<std::pair<std::string, int>> others;
+  for (const std::string& n : names) {
+    if (n.starts_with(turn) && n.ends_with(rudder)) {
+      angles.push_back(n.substr(turn.size(), n.size() - turn.size() - rudder.size()));
+      continue;
+    }
+    auto it = std::find_if(others.begin(), others.end(), [&](const auto& o) { return o.first == n; });
+    if (it == others.end()) others.emplace_back(n, 1);
+    else ++it->second;
+  }
+  std::vector<std::string> parts;
+  if (!angles.empty())
+    parts.push_back(fmt::format("{} at {}{}", angles.size() > 1 ? "turning circles" : "turning circle",
+                                fmt::join(angles, ", "), rudder));
+  for (const auto& [n, count] : others) parts.push_back(count > 1 ? fmt::format("{} ({} runs)", n, count) : n);
+  return fmt::format("{}", fmt::join(parts, "; "));
+}
+
+}  // namespace
+
+std::vector<std::string> divergence_warnings(const std::vector<RunRecord>& failed, const std::string& source_file,
+                                             const std::map<std::string, int>& key_lines) {
+  std::vector<std::string> out;
+  std::vector<bool> done(failed.size(), false);
+  for (std::size_t i = 0; i < failed.size(); ++i) {
+    if (done[i]) continue;
+    const RunResult& first = *failed[i].result;
+    std::vector<std::string> names{failed[i].maneuver};
+    for (std::size_t k = i + 1; k < failed.size(); ++k) {
+      const RunResult& other = *failed[k].result;
+      const bool alike = first.cause && other.cause ? first.cause->same_as(*other.cause)
+                                                    : !first.cause && !other.cause && first.message == other.message;
+      if (alike) {
+        names.push_back(failed[k].maneuver);
+        done[k] = true;
+      }
+    }
+    const std::string runs = names.size() > 1 ? fmt::format("{} maneuvers failed", names.size()) : "a maneuver failed";
+    if (!first.cause) {
+      out.push_back(fmt::format("{}: {} ({})", runs, first.message, maneuver_list(names)));
+      continue;
+    }
+    const DivergenceCause& c = *first.cause;
+    std::vector<std::string> terms;
+    for (const ForceTerm& t : c.terms) {
+      const std::string key = "coefficients." + std::string(coefficient_name(t.coef));
+      const auto line = key_lines.find(key);
+      const std::string where = source_file.empty() ? ""
+                                : line != key_lines.end() ? fmt::format(" ({}:{})", source_file, line->second)
+                                                          : fmt::format(" ({})", source_file);
+      terms.push_back(fmt::format("{}{} times {} = {:.4g}", key, where, term_monomial_text(t.coef), t.value));
+    }
+    std::string text = fmt::format("{}: {}", runs, c.what);
+    if (!terms.empty())
+      text += fmt::format("; {} {} is dominated by {}", equation_name(c.equation),
+                          c.over_grid ? "at " + describe(c.at) : fmt::format("at the failure ({})", describe(c.at)),
+                          fmt::join(terms, ", "));
+    text += fmt::format("; likely cause: {}; in: {} (first at t = {:.4g} s; each run's state is in its "
+                        "results)",
+                        c.likely, maneuver_list(names), first.t);
+    out.push_back(text);
+  }
+  return out;
+}
+
 Prediction predict(const ShipData& ship, const PredictionSpec& spec,
-                   const PredictionOptions& options, const std::string& source_file) {
+                   const PredictionOptions& options, const std::string& source_file,
+                   const std::map<std::string, int>& key_lines) {
   std::vector<InputProblem> problems = validate(ship);
   for (auto&& list : {validate(spec, ship), validate(options)}) problems.insert(problems.end(), list.begin(), list.end());
   for (auto& q : problems) q.file = source_file;
@@ -86,6 +170,14 @@ Prediction predict(const ShipData& ship, const PredictionSpec& spec,
         "the linear stability criterion C = {:.4g} is not positive: the ship is directionally "
         "unstable on a straight course; expect a spiral loop",
         p.stability.C));
+  auto cite = [&](const std::string& key) {
+    const auto line = key_lines.find(key);
+    if (source_file.empty()) return key;
+    return line != key_lines.end() ? fmt::format("{}:{}: {}", source_file, line->second, key)
+                                   : fmt::format("{}: {}", source_file, key);
+  };
+  if (const std::string gear = steering_gear_warning(ship.steering); !gear.empty())
+    p.warnings.push_back(cite("steering.rate") + ": " + gear);
   if (std::abs(p.initial_rudder) > units::rad(5.0))
     p.warnings.push_back(fmt::format("the neutral rudder angle is {:.2f} deg (above 5 deg)",
                                      units::deg(p.initial_rudder)));
@@ -103,6 +195,11 @@ Prediction predict(const ShipData& ship, const PredictionSpec& spec,
     // A failed run measures nothing: its parameters stay empty (the run status says why).
     t.parameters = t.run.result.ok() ? turning_parameters(t.run.trajectory, command, location)
                                      : unmeasured_turn(command);
+    if (t.run.result.ok() && !t.parameters.rudder_arrival && !t.run.trajectory.empty())
+      p.warnings.push_back(fmt::format(
+          "turning circle at {:.1f} deg rudder: the rudder reached only {:.4g} deg in the {:.0f} s run "
+          "(steering.rate {:.4g} deg/s); the turn's measures are left empty",
+          units::deg(command), units::deg(t.run.trajectory.back().rudder), t.run.result.t, units::deg(ship.steering.rate)));
     if (t.run.result.outcome == Outcome::TimeLimited)
       p.warnings.push_back(fmt::format(
           "turning circle at {:.1f} deg rudder: heading change {:.0f} deg not reached in {:.0f} s",
@@ -150,8 +247,7 @@ Prediction predict(const ShipData& ship, const PredictionSpec& spec,
     p.reverse_spiral = run_reverse_spiral(ctx, *spec.reverse_spiral);
   }
   if (spec.imo) p.imo = run_imo(ctx, ship, location);
-  for (const RunRecord& failed : failed_runs(p))
-    p.warnings.push_back(failed.maneuver + " failed: " + failed.result->message);
+  for (std::string& w : divergence_warnings(failed_runs(p), source_file, key_lines)) p.warnings.push_back(std::move(w));
   if (p.xfit) {
     // The fitted X polynomial is read outside the EHP speeds it was fitted over?
     double lowest = u0;

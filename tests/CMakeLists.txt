@@ -10,6 +10,7 @@ add_executable(shipman_tests
   unit/test_output_files.cpp
   unit/test_output_set.cpp
   unit/test_validate.cpp
+  unit/test_force_terms.cpp
   golden/test_xfit.cpp
   golden/test_stability.cpp
   golden/test_turning.cpp
@@ -54,8 +55,18 @@ shipman_cli_test(bad_pull_out_option 1 "--pull-out: a pull-out needs a non-zero 
 shipman_cli_test(bad_reverse_spiral_option 1 "--reverse-spiral: expected FROM,TO,STEP" ${SHIPMAN_EXE} predict ${MARINER} --reverse-spiral -0.5,0.5,0)
 # Plausible-but-suspicious data: a warning naming file, line and key; the run goes on.
 shipman_cli_test(warn_coefficient_sign 0 "warn_sign.toml:70: coefficients.YV: YV > 0 is unusual" ${SHIPMAN_EXE} check ${BAD}/warn_sign.toml)
-shipman_cli_test(warn_coefficient_magnitude 0 "warn_magnitude.toml:89: coefficients.NV: -26350e-5 is more than 10 times"
+shipman_cli_test(warn_coefficient_magnitude 4 "warn_magnitude.toml:89: coefficients.NV: -26350e-5 is more than 10 times"
                  ${SHIPMAN_EXE} check ${BAD}/warn_magnitude.toml)
+shipman_cli_test(warn_slow_gear 0 "warn_slow_gear.toml:47: steering.rate: the rudder takes 32.5 s from 35 deg on one side to 30 deg on the other .*SOLAS II-1/29.3.2"
+                 ${SHIPMAN_EXE} check ${BAD}/warn_slow_gear.toml)
+# A diverging ship names its cause: check refuses implausible forces (exit 1) and says a
+# ship whose trial maneuvers diverge will diverge (exit 4); predict warns once per cause.
+shipman_cli_test(check_divergent_huge 1 "divergent_huge.toml:90: coefficients.NVVV: the term NVVV v'\\^3 of the yaw moment N is .*the prediction will diverge"
+                 ${SHIPMAN_EXE} check ${BAD}/divergent_huge.toml)
+shipman_cli_test(check_divergent 4 "3 maneuvers failed: the turning radius fell below half the ship length.*coefficients.NR \\(.*divergent.toml:93\\)" ${SHIPMAN_EXE} check ${BAD}/divergent.toml)
+shipman_cli_test(predict_divergent_huge_once 4 "warning: 30 maneuvers failed: the state became non-finite .*coefficients.NVVV \\(.*divergent_huge.toml:90\\) times v'\\^3 = -1.25e\\+302.*IMO zig-zag \\(4 runs\\)"
+                 ${SHIPMAN_EXE} predict ${BAD}/divergent_huge.toml)
+shipman_cli_test(imo_verdict_needs_every_criterion 0 "VERDICT: MEETS ALL 12 CRITERIA WITHIN THE MODEL'S SCOPE|VERDICT: FAILS" ${SHIPMAN_EXE} imo ${MARINER})
 shipman_cli_test(warn_unstable 0 "stability criterion C = .* is not positive" ${SHIPMAN_EXE} check ${BAD}/warn_sign.toml)
 shipman_cli_test(bad_rtol_option 2 "--rtol: expected a tolerance from 1e-14 to 1e-2, found 0" ${SHIPMAN_EXE} predict ${MARINER} --rtol 0)
 shipman_cli_test(bad_zigzag_side 1 "--zigzag: expected RUDDER/HEADING" ${SHIPMAN_EXE} predict ${MARINER} --zigzag 20/20/sideways)
@@ -88,6 +99,7 @@ foreach(case_regex
     "reverse_spiral_step|reverse_spiral_step.toml:133: maneuvers.reverse_spiral.step_deg_s: must be positive, found 0"
     "wrong_type_array|wrong_type_array.toml:108: maneuvers.turning_parameter_rudder_deg: expected an array of numbers, found the string"
     "negative_rate|negative_rate.toml:47: steering.rate: must be positive, found \"-3.0 deg/s\""
+    "slow_rudder|slow_rudder.toml:47: steering.rate: must be at least 0.1 deg/s, found \"1e-300 deg/s\"; .*SOLAS II-1/29.4.2"
     "empty|empty.toml: ship: missing section \\[ship\\]"
     "binary|binary.toml:1: not valid TOML")
   string(REPLACE "|" ";" parts "${case_regex}")

@@ -204,7 +204,7 @@ int run_predict(const PredictArgs& a) {
 
   Prediction p = [&] {
     try {
-      return predict(file.ship, spec, options, a.ship_file);
+      return predict(file.ship, spec, options, a.ship_file, file.key_lines);
     } catch (const InputError& e) {
       throw with_lines(e, file);
     }
@@ -242,12 +242,21 @@ int run_predict(const PredictArgs& a) {
 int run_check(const std::string& path) {
   const ShipFile file = load_ship_file(path);
   for (const auto& w : file.warnings) std::cerr << "shipman: warning: " << w << "\n";
-  // The X fit and the stability, without maneuvers: catches what only the data show.
+  // The X fit, the stability, the forces over plausible states, and a short trial (a turn
+  // each way and a zig-zag): catches what only the data show, and a ship that will diverge.
+  Prediction p;
   try {
-    const Prediction p = predict(file.ship, PredictionSpec{}, PredictionOptions{}, path);
-    for (const auto& w : p.warnings) std::cerr << "shipman: warning: " << w << "\n";
+    p = predict(file.ship, trial_spec(file.ship), PredictionOptions{}, path, file.key_lines);
+    std::vector<InputProblem> forces = force_problems(prediction_model(p), file.ship.steering.max_angle);
+    for (InputProblem& q : forces) q.file = path;
+    if (!forces.empty()) throw InputError(forces);
   } catch (const InputError& e) {
     throw with_lines(e, file);
+  }
+  for (const auto& w : p.warnings) std::cerr << "shipman: warning: " << w << "\n";
+  if (!failed_runs(p).empty()) {
+    std::cerr << fmt::format("shipman: {}: the ship will diverge: its trial maneuvers failed (see above)\n", path);
+    return kManeuverFailed;
   }
   std::cout << fmt::format("{}: OK: \"{}\", L = {:.2f} m, u0 = {:.2f} kn, {} X fit\n", path, file.ship.title,
                            file.ship.particulars.length_between_perpendiculars, file.ship.approach_speed / units::kKnot,

@@ -3,6 +3,7 @@
 /// (PredictionOptions), and everything that comes out (Prediction), as the 1965 program
 /// XPMC printed it. This is the library's top-level entry point.
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -140,8 +141,24 @@ std::vector<std::pair<std::size_t, std::size_t>> opposite_pull_outs(const std::v
 /// failed RunResult and a warning; the others still complete. Throws InputError with every
 /// problem validate() finds in `ship`, `spec` and `options` (shipman/model/validate.hpp),
 /// and when the propulsion data cannot give the fit.
+/// `source_file` names the file in messages; `key_lines` (ShipFile::key_lines) gives the
+/// line of each key, so that a diverging run's warning cites the coefficients that drove
+/// it as FILE:LINE. Runs that diverge alike (DivergenceCause::same_as) give one warning,
+/// listing the maneuvers affected (divergence_warnings).
 Prediction predict(const ShipData& ship, const PredictionSpec& spec,
-                   const PredictionOptions& options, const std::string& source_file = "");
+                   const PredictionOptions& options, const std::string& source_file = "",
+                   const std::map<std::string, int>& key_lines = {});
+
+/// One warning per cause among `failed` (failed_runs): what happened, the force or moment
+/// and the coefficients that dominate it (with `source_file`:line from `key_lines` when
+/// known), the likely cause, and the maneuvers it happened in.
+std::vector<std::string> divergence_warnings(const std::vector<RunRecord>& failed, const std::string& source_file,
+                                             const std::map<std::string, int>& key_lines);
+
+/// What `shipman check` runs to see whether a ship will diverge: a turning circle at
+/// 35 deg (or steering.max_angle) to each side, to 360 deg of heading change or 2000 s,
+/// and the 20/20 zig-zag (10/10 when the gear's maximum is below 20 deg) for 550 s.
+PredictionSpec trial_spec(const ShipData& ship);
 
 /// The model the prediction simulates (coefficients as used).
 AbkowitzModel prediction_model(const Prediction& p);

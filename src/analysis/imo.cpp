@@ -1,6 +1,7 @@
 #include "shipman/analysis/imo.hpp"
 
 #include <algorithm>
+#include <fmt/format.h>
 
 namespace shipman::imo {
 
@@ -16,9 +17,57 @@ double second_overshoot_limit_10_10(double l_over_v) {
   return 17.5 + 0.75 * l_over_v;
 }
 
-bool Assessment::passes() const {
-  return std::all_of(criteria.begin(), criteria.end(),
-                     [](const Criterion& c) { return !c.assessed() || c.passes(); });
+const char* verdict_name(Verdict v) {
+  switch (v) {
+    case Verdict::Passes: return "pass";
+    case Verdict::Fails: return "fail";
+    case Verdict::Incomplete: return "incomplete";
+  }
+  return "incomplete";
+}
+
+std::size_t Assessment::within_scope() const {
+  return static_cast<std::size_t>(std::count_if(criteria.begin(), criteria.end(), [](const Criterion& c) { return c.within_scope; }));
+}
+
+std::size_t Assessment::assessed() const {
+  return static_cast<std::size_t>(std::count_if(criteria.begin(), criteria.end(), [](const Criterion& c) { return c.assessed(); }));
+}
+
+std::size_t Assessment::failed() const {
+  return static_cast<std::size_t>(
+      std::count_if(criteria.begin(), criteria.end(), [](const Criterion& c) { return c.assessed() && !c.passes(); }));
+}
+
+Verdict Assessment::verdict() const {
+  if (failed() > 0) return Verdict::Fails;
+  const bool all = std::all_of(criteria.begin(), criteria.end(),
+                               [](const Criterion& c) { return !c.within_scope || c.assessed(); });
+  // No criteria at all is no assessment, not a pass.
+  return all && assessed() > 0 ? Verdict::Passes : Verdict::Incomplete;
+}
+
+bool Assessment::passes() const { return verdict() == Verdict::Passes; }
+
+std::string Assessment::summary() const {
+  std::string outside;
+  for (const Criterion& c : criteria)
+    if (!c.within_scope) outside += fmt::format("{}{}", outside.empty() ? "" : ", ", c.reference);
+  const std::size_t scope = within_scope(), done = assessed(), failing = failed();
+  std::size_t missing = 0;
+  for (const Criterion& c : criteria) missing += c.within_scope && !c.assessed();
+  const std::string tail = outside.empty() ? "" : fmt::format("; outside the model's scope, not assessed: {}", outside);
+  switch (verdict()) {
+    case Verdict::Passes:
+      return fmt::format("meets all {} criteria within the model's scope{}", scope, tail);
+    case Verdict::Fails:
+      return fmt::format("fails {} of {} assessed criteria{}{}", failing, done,
+                         missing ? fmt::format(" ({} more within the model's scope not assessed)", missing) : "", tail);
+    case Verdict::Incomplete: break;
+  }
+  return fmt::format("no verdict: {} of {} criteria within the model's scope not assessed (the {} assessed pass; "
+                     "see the notes){}",
+                     missing, scope, done, tail);
 }
 
 }  // namespace shipman::imo

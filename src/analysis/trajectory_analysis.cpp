@@ -78,14 +78,28 @@ TurningParameters turning_parameters(const Trajectory& tr, double rudder, EventL
       last = i;
       break;
     }
-  const double t_adv = argmax(tr, [](const State& x) { return x.x0; }, 0, last, location);
-  p.max_advance = tr.at(t_adv).x0;
-  const double t_tr = argmax(tr, [&](const State& x) { return side * x.y0; }, 0, last, location);
-  p.max_transfer = tr.at(t_tr).y0;
+  const std::optional<double> t_adv = argmax(tr, [](const State& x) { return x.x0; }, 0, last, location);
+  p.max_advance = tr.at(*t_adv).x0;
+  const std::optional<double> t_tr = argmax(tr, [&](const State& x) { return side * x.y0; }, 0, last, location);
+  p.max_transfer = tr.at(*t_tr).y0;
   const State& end = tr.back().x;
   p.steady_speed = end.speed();
   p.steady_drift = end.drift();
   if (end.r != 0) p.steady_radius = end.speed() / std::abs(end.r);
+  // The rudder's arrival at its order: within 1 % of the travel (the servo approaches it
+  // exponentially), first at a sample.
+  const double travel = std::abs(rudder - tr.front().rudder);
+  for (const Sample& s : tr.samples())
+    if (std::abs(s.rudder - rudder) <= 0.01 * travel + 1e-12) {
+      p.rudder_arrival = s.t;
+      break;
+    }
+  auto before_arrival = [&](const std::optional<double>& t) { return t && (!p.rudder_arrival || *t < *p.rudder_arrival); };
+  if (before_arrival(p.time_90)) p.time_90 = p.advance_90 = p.transfer_90 = std::nullopt;
+  if (before_arrival(p.time_180)) p.time_180 = p.tactical_diameter = std::nullopt;
+  if (before_arrival(t_adv)) p.max_advance = std::nullopt;
+  if (before_arrival(t_tr)) p.max_transfer = std::nullopt;
+  if (!p.rudder_arrival) p.steady_speed = p.steady_drift = p.steady_radius = std::nullopt;
   return p;
 }
 

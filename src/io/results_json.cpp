@@ -56,7 +56,12 @@ ordered_json imo_json(const ImoResult& imo) {
   o["length_m"] = number(a.length);
   o["speed_m_s"] = number(a.speed);
   o["l_over_v_s"] = number(a.l_over_v());
-  o["passes"] = a.passes();
+  // A verdict needs every criterion within the model's scope assessed: null when not.
+  o["passes"] = a.verdict() == imo::Verdict::Incomplete ? ordered_json(nullptr) : ordered_json(a.passes());
+  o["verdict"] = imo::verdict_name(a.verdict());
+  o["criteria_within_scope"] = a.within_scope();
+  o["criteria_assessed"] = a.assessed();
+  o["summary"] = a.summary();
   ordered_json criteria = ordered_json::array();
   for (const imo::Criterion& c : a.criteria) {
     ordered_json k;

@@ -79,7 +79,7 @@ std::vector<std::string> coefficient_names() {
 
 /// Plausible-but-suspicious coefficients: warnings, not errors (docs/bad-input.md).
 void plausibility_warnings(Problems& dg, const Section& s, const Coefficients& c, const std::set<Coef>& present) {
-  auto in_file = [&](Coef k) { return fmt::format("{}", c[k] * 1e5); };
+  auto in_file = [&](Coef k) { return fmt::format("{:.6g}", c[k] * 1e5); };
   for (const auto& [k, magnitude] : kPublishedMagnitude) {
     if (!present.count(k)) continue;
     const double value = std::abs(c[k]) * 1e5;

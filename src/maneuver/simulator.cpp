@@ -39,38 +39,99 @@ void Simulator::record(const std::array<double, 3>& a, const std::array<double, 
   trajectory_.push(s);
 }
 
-std::string Simulator::check_state(const State& x, double t) const {
-  auto describe = [&](const State& s, double at) {
-    return fmt::format("u = {:.4g} m/s, v = {:.4g} m/s, r = {:.4g} deg/s, heading {:.1f} deg, "
-                       "rudder {:.2f} deg",
-                       s.u, s.v, units::deg(s.r), units::deg(s.psi), units::deg(rudder_.angle(at)));
+bool DivergenceCause::same_as(const DivergenceCause& o) const {
+  if (what != o.what || equation != o.equation || terms.size() != o.terms.size()) return false;
+  for (std::size_t i = 0; i < terms.size(); ++i)
+    if (terms[i].coef != o.terms[i].coef) return false;
+  return true;
+}
+
+namespace {
+
+/// A number as a reader wants it: fixed to `decimals` when of ordinary size, else 4 digits
+/// with an exponent (never the 300 digits of a blown-up heading).
+std::string readable(double x, int decimals) {
+  if (std::isfinite(x) && std::abs(x) < 1e6) return fmt::format("{:.{}f}", x, decimals);
+  return fmt::format("{:.4g}", x);
+}
+
+}  // namespace
+
+std::optional<RunResult> Simulator::check_state(const State& x, double t) const {
+  auto describe_state = [&](const State& s, double at) {
+    return fmt::format("u = {:.4g} m/s, v = {:.4g} m/s, r = {:.4g} deg/s, heading {} deg, rudder {} deg", s.u, s.v,
+                       units::deg(s.r), readable(units::deg(s.psi), 1), readable(units::deg(rudder_.angle(at)), 2));
   };
-  if (!x.finite())
-    return fmt::format("the state became non-finite between t = {:.1f} s and {:.1f} s (last finite "
-                       "state: {}); likely cause: a coefficient of wrong sign or magnitude makes "
-                       "the motion blow up",
-                       t_, t, describe(x_, t_));
-  if (!(x.u > 0))
-    return fmt::format("the forward speed is no longer positive at t = {:.1f} s ({}); the model "
-                       "is expanded about forward motion and means nothing there; likely cause: "
-                       "X coefficients (resistance/propulsion) or XVR, XRR of wrong sign",
-                       t, describe(x, t));
-  if (x.u > 2 * model_.approach_speed())
-    return fmt::format("the forward speed grew past twice the approach speed at t = {:.1f} s ({}); "
-                       "likely cause: X coefficients of wrong sign (XU must be negative) or a "
-                       "motion that has blown up",
-                       t, describe(x, t));
-  if (std::abs(x.r) * model_.length() > 2 * x.u)
-    return fmt::format("the turning radius fell below half the ship length at t = {:.1f} s ({}); "
-                       "|r L/u| > 2 is far outside the captive-model tests; likely cause: the ship "
-                       "is violently unstable or an N coefficient has the wrong sign",
-                       t, describe(x, t));
-  if (std::abs(x.v) > x.u)
-    return fmt::format("the drift angle exceeds 45 deg at t = {:.1f} s ({}); |v/u| > 1 is far "
-                       "outside the range of the captive-model tests; likely cause: the ship is "
-                       "strongly unstable or a Y/N coefficient has the wrong sign",
-                       t, describe(x, t));
-  return {};
+  auto nondim = [&](const State& s, double at) {
+    const double L = model_.length();
+    return NondimState{(s.u - model_.approach_speed()) / s.u, s.v / s.u, s.r * L / s.u, rudder_.angle(at)};
+  };
+  DivergenceCause cause;
+  std::string when;
+  std::string bound;  // what the bound means
+  const State* where = &x;
+  double where_t = t;
+  if (!x.finite()) {
+    cause.what = "the state became non-finite (the motion blew up)";
+    when = fmt::format("between t = {} s and {} s (last finite state: {})", readable(t_, 1), readable(t, 1),
+                       describe_state(x_, t_));
+    cause.likely = "a coefficient of wrong sign or magnitude";
+    where = &x_;
+    where_t = t_;
+    cause.equation = 0;
+  } else if (!(x.u > 0)) {
+    cause.what = "the forward speed fell to zero or below";
+    bound = "the model is expanded about forward motion and means nothing there";
+    cause.likely = "X coefficients (resistance, propulsion) or XVR, XRR of wrong sign";
+    cause.equation = 'X';
+    where = &x_;
+    where_t = t_;
+  } else if (x.u > 2 * model_.approach_speed()) {
+    cause.what = "the forward speed grew past twice the approach speed";
+    cause.likely = "X coefficients of wrong sign (XU must be negative) or a motion that has blown up";
+    cause.equation = 'X';
+  } else if (std::abs(x.r) * model_.length() > 2 * x.u) {
+    cause.what = "the turning radius fell below half the ship length";
+    bound = "|r L/u| > 2 is far outside the captive-model tests";
+    cause.likely = "the ship is violently unstable or an N coefficient has the wrong sign";
+    cause.equation = 'N';
+  } else if (std::abs(x.v) > x.u) {
+    cause.what = "the drift angle exceeded 45 deg";
+    bound = "|v/u| > 1 is far outside the range of the captive-model tests";
+    cause.likely = "the ship is strongly unstable or a Y/N coefficient has the wrong sign";
+    cause.equation = 'Y';
+  } else {
+    return std::nullopt;
+  }
+  if (when.empty()) when = fmt::format("at t = {} s ({})", readable(t, 1), describe_state(x, t));
+  const Coefficients& c = model_.coefficients();
+  cause.at = nondim(*where, where_t);
+  if (cause.equation == 0) {
+    // Blown up within a step: the state it came from may not show the culprit (v = 0 hides
+    // NVVV v^3). When the forces are implausible somewhere near, that is the place.
+    const ForcePlausibility p = force_plausibility(model_, gear_.max_angle);
+    if (!p.plausible) {
+      cause.at = p.at;
+      cause.over_grid = true;
+      cause.equation = p.equation;
+    } else {
+      cause.equation = largest_force(c, cause.at);
+    }
+  }
+  cause.terms = dominant_terms(c, cause.equation, cause.at);
+  std::string terms;
+  for (const ForceTerm& term : cause.terms)
+    terms += fmt::format("{}{} {} = {:.4g}", terms.empty() ? "" : ", ", coefficient_name(term.coef),
+                         term_monomial_text(term.coef), term.value);
+  std::string message = cause.what + " " + when;
+  if (!bound.empty()) message += "; " + bound;
+  if (!terms.empty())
+    message += fmt::format("; {} {} is dominated by {}", equation_name(cause.equation),
+                           cause.over_grid ? "at " + describe(cause.at) : "there", terms);
+  message += "; likely cause: " + cause.likely;
+  RunResult r{RunStatus::Diverged, t, message};
+  r.cause = std::move(cause);
+  return r;
 }
 
 const char* outcome_name(Outcome outcome) {
@@ -106,8 +167,7 @@ RunResult Simulator::run_classic(double t_end, const Witness& witness, const Sto
       if (reuse) return std::array<double, 3>{last->xdot[kU], last->xdot[kV], last->xdot[kR]};
       return model_.accelerations(u, v, r, delta_end);
     }, &pose);
-    if (auto problem = check_state(State::from(next), t_ + dt); !problem.empty())
-      return {RunStatus::Diverged, t_ + dt, problem};
+    if (auto failure = check_state(State::from(next), t_ + dt)) return *failure;
     t_ += dt;
     x_ = State::from(next);
     // The sample's rates, as record() would compute them: the accelerations at the new
@@ -147,8 +207,7 @@ RunResult Simulator::run_adaptive(double t_end, const Witness& witness, const St
       t_new = limit;
       initialize = true;
     }
-    if (auto problem = check_state(State::from(x1), t_new); !problem.empty())
-      return {RunStatus::Diverged, t_new, problem};
+    if (auto failure = check_state(State::from(x1), t_new)) return *failure;
     if (witness) {
       const double g1 = witness(t_new, State::from(x1));
       if (g_prev < 0 && g1 >= 0) {

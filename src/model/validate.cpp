@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "shipman/core/units.hpp"
+#include "shipman/model/force_terms.hpp"
 
 namespace shipman {
 namespace {
@@ -124,6 +125,15 @@ std::vector<InputProblem> validate(const ShipData& ship, const WrittenAs& w) {
 
   const SteeringGear& g = ship.steering;
   positive(P, w, "steering.rate", g.rate, "rad/s");
+  if (g.rate > 0 && g.rate < kMinRudderRate) {
+    const auto it = w.text.find("steering.rate");
+    P.add("steering.rate",
+          fmt::format("must be at least {:g} deg/s, found {}; at that rate the rudder takes {:.3g} s to reach 35 deg "
+                      "(SOLAS II-1/29.4.2 asks even the auxiliary steering gear for 0.5 deg/s)",
+                      units::deg(kMinRudderRate),
+                      it != w.text.end() ? "\"" + it->second + "\"" : fmt::format("{:.4g} deg/s", units::deg(g.rate)),
+                      units::rad(35.0) / g.rate));
+  }
   if (!(g.time_lag >= 0)) P.add("steering.time_lag", fmt::format("must be >= 0 s, found {}", g.time_lag));
   positive(P, w, "steering.max_angle", g.max_angle, "rad");
   if (g.max_angle > units::rad(90))
@@ -218,6 +228,32 @@ std::vector<InputProblem> validate(const PredictionSpec& spec, const ShipData& s
     if (!(r.kp > 0)) P.add(key + ".gain_s", fmt::format("must be positive, found {}", r.kp));
   }
   return P.list;
+}
+
+std::vector<InputProblem> force_problems(const AbkowitzModel& model, double max_rudder, const WrittenAs& w) {
+  Problems P;
+  const ForcePlausibility f = force_plausibility(model, max_rudder);
+  if (f.plausible) return P.list;
+  for (const ForceTerm& t : f.terms)
+    P.add(std::string("coefficients.") + std::string(coefficient_name(t.coef)),
+          fmt::format("the term {} {} of {} is {:.4g} at {}, a non-dimensional acceleration of {:.4g}, where a "
+                      "hull's stay of order 10 (at most {:g} is accepted); the prediction will diverge; check the "
+                      "value{}",
+                      coefficient_name(t.coef), term_monomial_text(t.coef), equation_name(f.equation), t.value,
+                      describe(f.at), f.acceleration, kMaxPlausibleAcceleration,
+                      w.coefficient_scale != 1 ? " and model.coefficient_scale" : " and the scale (model.coefficient_scale)"));
+  return P.list;
+}
+
+std::string steering_gear_warning(const SteeringGear& g) {
+  if (!(g.rate > 0)) return "";
+  const double swing = std::min(units::rad(35.0), g.max_angle) + std::min(units::rad(30.0), g.max_angle);
+  const double time = g.time_lag + swing / g.rate;
+  if (time <= kSolasHardOverTime) return "";
+  return fmt::format("the rudder takes {:.4g} s from {:g} deg on one side to {:g} deg on the other (time lag {:g} s, "
+                     "{:.4g} deg/s); SOLAS II-1/29.3.2 asks a main steering gear for 28 s at most",
+                     time, units::deg(std::min(units::rad(35.0), g.max_angle)),
+                     units::deg(std::min(units::rad(30.0), g.max_angle)), g.time_lag, units::deg(g.rate));
 }
 
 std::string classic_step_problem(double seconds) {

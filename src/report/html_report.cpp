@@ -1,6 +1,7 @@
 #include "shipman/report/html_report.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fmt/format.h>
 #include <fstream>
@@ -510,30 +511,29 @@ std::string html_report(const Prediction& p, const std::vector<HtmlPlot>& plots)
               "− value, positive when met)</h3><table class=\"imo\">");
     page.line("<thead><tr><th>criterion</th><th>paragraph</th><th>value</th><th>limit</th><th>margin</th>"
               "<th>verdict</th><th>note</th></tr></thead><tbody>");
-    int not_assessed = 0, failed = 0, assessed = 0;
     for (const imo::Criterion& c : a.criteria) {
       const std::string unit = c.unit == "L" ? " L" : c.unit == "deg" ? "°" : " " + c.unit;
       page.raw("<tr><td>" + esc(c.name) + "</td><td>" + esc(c.reference) + "</td>");
       std::string note = c.note;
       if (note.rfind("not assessed: ", 0) == 0) note.erase(0, 14);  // the verdict says it already
       if (c.assessed()) {
-        ++assessed;
-        failed += !c.passes();
         page.raw("<td>" + esc(num(*c.value, 2) + unit) + "</td><td>" + esc(num(c.limit, 2) + unit) + "</td><td>" +
                  esc(num(c.margin(), 2) + unit) + "</td>");
         page.raw(c.passes() ? "<td class=\"pass\">pass</td>" : "<td class=\"fail\">fail</td>");
       } else {
-        ++not_assessed;
         page.raw("<td>–</td><td>" + esc(num(c.limit, 2) + unit) + "</td><td>–</td><td class=\"na\">not assessed</td>");
       }
       page.raw("<td class=\"note\">" + esc(note) + "</td>");
       page.line("</tr>");
     }
     page.line("</tbody></table></div>");
-    page.line(failed ? fmt::format("<p><span class=\"fail\">Fails {} of {} assessed criteria.</span>", failed, assessed)
-                     : fmt::format("<p><span class=\"pass\">Meets all {} assessed criteria.</span>", assessed));
-    if (not_assessed) page.raw(fmt::format(" {} not assessed (see the notes).", not_assessed));
-    page.line("</p>");
+    {
+      const imo::Verdict v = a.verdict();
+      std::string sentence = a.summary();
+      sentence[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(sentence[0])));
+      page.line(fmt::format("<p><span class=\"{}\">{}.</span></p>",
+                            v == imo::Verdict::Passes ? "pass" : v == imo::Verdict::Fails ? "fail" : "na", esc(sentence)));
+    }
     if (!p.imo->initial.empty()) {
       std::vector<std::vector<std::string>> rows;
       for (const InitialTurningResult& r : p.imo->initial) {

@@ -135,15 +135,12 @@ std::string imo_table(const ImoResult& imo, bool imperial) {
   line("");
   line(fmt::format("{:<56}{:>7}{:>10}{:>10}{:>10}  {}", "CRITERION", "PARA.", "VALUE", "LIMIT", "MARGIN", "VERDICT"));
   line("");
-  int not_assessed = 0, failed = 0;
   for (const imo::Criterion& c : a.criteria) {
     const std::string unit = c.unit == "L" ? " L" : " D";
     auto cell = [&](const std::optional<double>& v) {
       return v ? fmt::format("{:>10}", fmt::format("{:.2f}{}", *v, unit)) : fmt::format("{:>10}", "-");
     };
     const char* verdict = !c.assessed() ? "NOT ASSESSED" : c.passes() ? "PASS" : "FAIL";
-    not_assessed += !c.assessed();
-    failed += c.assessed() && !c.passes();
     line(fmt::format("{:<56}{:>7}{}{}{}  {}", upper(c.name), c.reference, cell(c.value), cell(c.limit),
                      c.assessed() ? cell(c.margin()) : cell(std::nullopt), verdict));
     if (!c.assessed() && !c.note.empty()) line("      " + upper(c.note));
@@ -151,11 +148,7 @@ std::string imo_table(const ImoResult& imo, bool imperial) {
   line("");
   line("(VALUES IN SHIP LENGTHS L OR IN DEG (D); MARGIN = LIMIT - VALUE, POSITIVE WHEN THE CRITERION IS MET)");
   line("");
-  if (failed)
-    line(fmt::format("VERDICT: FAILS {} OF {} ASSESSED CRITERIA", failed, a.criteria.size() - not_assessed));
-  else
-    line(fmt::format("VERDICT: MEETS ALL {} ASSESSED CRITERIA", a.criteria.size() - not_assessed));
-  if (not_assessed) line(fmt::format("         ({} NOT ASSESSED, SEE ABOVE)", not_assessed));
+  line("VERDICT: " + upper(a.summary()));
   line("");
   line("INITIAL TURNING (10 DEG RUDDER, TO 10 DEG CHANGE OF HEADING)");
   line(fmt::format("{:>10}{:>10}{:>14}{:>12}{:>10}", "RUDDER", "TIME", "DISTANCE", "ADVANCE", "DIST/L"));

@@ -12,13 +12,14 @@ namespace {
 
 constexpr double kPi = 3.141592653589793;
 
-/// A circle of radius R at speed U turning to starboard from the origin.
-Trajectory circle(double R, double U, double dt, double t_end) {
+/// A circle of radius R at speed U turning to starboard from the origin, the rudder held at `rudder`.
+Trajectory circle(double R, double U, double dt, double t_end, double rudder = -0.6) {
   Trajectory tr;
   const double w = U / R;
   for (double t = 0; t <= t_end + 1e-9; t += dt) {
     Sample s;
     s.t = t;
+    s.rudder = rudder;
     const double psi = w * t;
     s.x = {U, 0, w, psi, R * std::sin(psi), R * (1 - std::cos(psi))};
     s.xdot = {0, 0, 0, w, U * std::cos(psi), U * std::sin(psi)};
@@ -46,6 +47,22 @@ TEST(TurningAnalysis, CircleOfRadiusR) {
   const TurningParameters q = turning_parameters(tr, -0.6, EventLocation::FirstSample);
   EXPECT_GE(*q.time_90, *p.time_90);
   EXPECT_LT(*q.time_90 - *p.time_90, 2.0);
+}
+
+TEST(TurningAnalysis, ATurnWhoseRudderNeverReachedItsCommandMeasuresNothing) {
+  const double R = 500, U = 5;
+  const Trajectory tr = circle(R, U, 2.0, 2 * kPi * R / U * 1.3, 0.0);  // the rudder stayed at 0
+  const TurningParameters p = turning_parameters(tr, -0.6, EventLocation::Interpolated);
+  EXPECT_FALSE(p.rudder_arrival);
+  EXPECT_FALSE(p.time_90);
+  EXPECT_FALSE(p.advance_90);
+  EXPECT_FALSE(p.tactical_diameter);
+  EXPECT_FALSE(p.max_advance);
+  EXPECT_FALSE(p.steady_radius);
+  const TurningParameters q = turning_parameters(circle(R, U, 2.0, 2 * kPi * R / U * 1.3), -0.6,
+                                                 EventLocation::Interpolated);
+  ASSERT_TRUE(q.rudder_arrival);
+  EXPECT_EQ(*q.rudder_arrival, 0.0);
 }
 
 TEST(TurningAnalysis, EventsNotReachedAreEmpty) {

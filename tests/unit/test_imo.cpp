@@ -43,13 +43,36 @@ TEST(ImoCriterion, MarginAndVerdict) {
   Criterion fail{"c", "5.2.2", "L", 5.3, 5.0, ""};
   EXPECT_FALSE(fail.passes());
   EXPECT_NEAR(fail.margin(), -0.3, 1e-12);
-  Criterion none{"d", "5.5", "L", std::nullopt, 15.0, "not assessed"};
+  Criterion none{"d", "5.5", "L", std::nullopt, 15.0, "not assessed", false};
   EXPECT_FALSE(none.assessed());
   EXPECT_FALSE(none.passes());
 
   Assessment a;
   a.criteria = {pass, none};
-  EXPECT_TRUE(a.passes()) << "a criterion not assessed does not fail the ship";
+  EXPECT_TRUE(a.passes()) << "a criterion outside the model's scope does not withhold the verdict";
+  EXPECT_EQ(a.verdict(), Verdict::Passes);
+  EXPECT_NE(a.summary().find("outside the model's scope, not assessed: 5.5"), std::string::npos) << a.summary();
   a.criteria.push_back(fail);
   EXPECT_FALSE(a.passes());
+  EXPECT_EQ(a.verdict(), Verdict::Fails);
+}
+
+TEST(ImoAssessment, AVerdictNeedsEveryCriterionWithinScope) {
+  Criterion pass{"a", "5.2.1", "L", 3.5, 4.5, ""};
+  Criterion missing{"b", "5.2.2", "L", std::nullopt, 5.0, "not assessed: the heading did not change 180 deg"};
+  Criterion fail{"c", "5.3", "L", 3.0, 2.5, ""};
+  Assessment a;
+  EXPECT_EQ(a.verdict(), Verdict::Incomplete) << "no criteria is no verdict";
+  a.criteria = {pass, missing};
+  EXPECT_EQ(a.verdict(), Verdict::Incomplete);
+  EXPECT_FALSE(a.passes());
+  EXPECT_NE(a.summary().find("no verdict: 1 of 2"), std::string::npos) << a.summary();
+  a.criteria = {missing, missing};
+  EXPECT_EQ(a.verdict(), Verdict::Incomplete);
+  a.criteria = {pass, missing, fail};
+  EXPECT_EQ(a.verdict(), Verdict::Fails) << "a failing criterion fails the ship whatever the others";
+  EXPECT_EQ(a.within_scope(), 3u);
+  EXPECT_EQ(a.assessed(), 2u);
+  EXPECT_EQ(a.failed(), 1u);
+  EXPECT_EQ(std::string(verdict_name(Verdict::Incomplete)), "incomplete");
 }

@@ -29,18 +29,38 @@ struct Criterion {
   std::optional<double> value;   ///< empty: not assessed
   double limit = 0;
   std::string note;        ///< why not assessed, or how measured
+  /// false for a criterion this model cannot assess at all (5.5 stopping: no astern
+  /// thrust); the verdict is over the criteria within scope and says which are outside.
+  bool within_scope = true;
   bool assessed() const { return value.has_value(); }
   double margin() const { return limit - value.value_or(limit); }  ///< > 0: passes
   bool passes() const { return assessed() && *value <= limit; }
 };
+
+/// The verdict on a ship: a verdict needs every criterion within the model's scope assessed.
+enum class Verdict {
+  Passes,      ///< every criterion within scope assessed, and every one passes
+  Fails,       ///< an assessed criterion fails (whatever the others)
+  Incomplete,  ///< none fails, but a criterion within scope was not assessed: no verdict
+};
+/// "pass", "fail", "incomplete" (results.json's imo.verdict).
+const char* verdict_name(Verdict v);
 
 struct Assessment {
   double length = 0;       ///< L [m]
   double speed = 0;        ///< V [m/s]
   double l_over_v() const { return length / speed; }
   std::vector<Criterion> criteria;
-  /// true when every assessed criterion passes (criteria not assessed do not count).
+  Verdict verdict() const;
+  /// verdict() == Passes.
   bool passes() const;
+  std::size_t within_scope() const;  ///< criteria the model can assess (12 of 13: not 5.5)
+  std::size_t assessed() const;      ///< of those, how many were
+  std::size_t failed() const;        ///< assessed and failing
+  /// The verdict in a sentence, with the counts: "meets all 12 criteria within the
+  /// model's scope; not assessed: 5.5 (outside the model)", "fails 2 of 12 assessed
+  /// criteria ...", "no verdict: 3 of 12 criteria within the model's scope not assessed ...".
+  std::string summary() const;
 };
 
 }  // namespace shipman::imo

@@ -22,6 +22,11 @@ struct TurningParameters {
   std::optional<double> advance_90, transfer_90, max_advance, tactical_diameter;
   std::optional<double> time_90, time_180, max_transfer;
   std::optional<double> steady_radius, steady_drift, steady_speed;
+  /// When the rudder reached the ordered angle (to 1 % of its travel) [s]; empty: never
+  /// in the run. A measure is of the turn at that rudder only when the rudder had reached
+  /// it: events before the arrival (90 deg, 180 deg of heading change, the maxima) and,
+  /// without an arrival, the steady turn are left empty.
+  std::optional<double> rudder_arrival;
 };
 
 /// The parameters of a turn that could not be measured (its run failed): the rudder only.
@@ -34,7 +39,8 @@ inline TurningParameters unmeasured_turn(double rudder) {
 /// Parameters of a turn started at the trajectory's first sample. Transfer and maximum
 /// transfer keep their sign (port negative); the tactical diameter is |transfer at 180|.
 /// Maxima of advance and transfer are taken within the first 360 deg of heading change.
-/// The steady turn is the last sample.
+/// The steady turn is the last sample. Measures the rudder had not reached `rudder` for
+/// are empty (TurningParameters::rudder_arrival).
 TurningParameters turning_parameters(const Trajectory& trajectory, double rudder,
                                      EventLocation location);
 

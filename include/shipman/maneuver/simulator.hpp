@@ -3,11 +3,13 @@
 /// The model is const; only the simulator's state changes (Drake's Simulator/Context).
 
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "shipman/core/state.hpp"
 #include "shipman/maneuver/rudder.hpp"
 #include "shipman/model/abkowitz.hpp"
+#include "shipman/model/force_terms.hpp"
 
 namespace shipman {
 
@@ -40,10 +42,23 @@ enum class Outcome {
 /// "completed", "time_limit" or "failed" (results.json's run.status).
 const char* outcome_name(Outcome outcome);
 
+/// Why a run diverged, without its time or state: runs that diverge alike share it.
+struct DivergenceCause {
+  std::string what;     ///< "the state became non-finite (the motion blew up)", "the drift angle exceeded 45 deg" ...
+  char equation = 'N';  ///< the force or moment that drove it: 'X', 'Y' or 'N'
+  NondimState at;       ///< where its terms were evaluated
+  bool over_grid = false;  ///< `at` is the least plausible state of force_plausibility, not the run's
+  std::vector<ForceTerm> terms;  ///< the terms that dominate `equation` at `at` (dominant_terms)
+  std::string likely;   ///< the likely cause in words
+  /// Same failure, same force, same dominant coefficients.
+  bool same_as(const DivergenceCause& o) const;
+};
+
 struct RunResult {
   RunStatus status = RunStatus::TimeLimit;
   double t = 0;         ///< time at which the run stopped [s]
-  std::string message;  ///< for Diverged: time, state, likely cause
+  std::string message;  ///< for Diverged: time, state, dominant terms, likely cause
+  std::optional<DivergenceCause> cause = std::nullopt;  ///< for Diverged
   Outcome outcome = Outcome::TimeLimited;
   bool ok() const { return outcome != Outcome::Failed; }
   /// For a maneuver that ends on its duration (zig-zag, spiral, pull-out, reverse
@@ -80,7 +95,8 @@ class Simulator {
   void record();
   /// record() with the rates already known (the classic step's).
   void record(const std::array<double, 3>& accelerations, const std::array<double, 3>& pose);
-  std::string check_state(const State& x, double t) const;
+  /// Why `x` at `t` (the state after a step from the current one) cannot go on; nothing when it can.
+  std::optional<RunResult> check_state(const State& x, double t) const;
   RunResult run_classic(double t_end, const Witness& witness, const StopCondition& stop);
   RunResult run_adaptive(double t_end, const Witness& witness, const StopCondition& stop);
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "shipman/core/errors.hpp"
+#include "shipman/model/abkowitz.hpp"
 #include "shipman/model/ship.hpp"
 #include "shipman/prediction.hpp"
 
@@ -26,12 +27,34 @@ struct WrittenAs {
   std::string ehp_power_unit;    ///< unit of resistance.effective_power ("hp"); "" for W
 };
 
-/// Every problem of a ship: positive particulars, approach speed, steering gear (rate > 0,
+/// Every problem of a ship: positive particulars, approach speed, steering gear (rate >=
+/// kMinRudderRate,
 /// lag >= 0, 0 < max angle <= 90 deg, servo time constant > 0), a positive definite mass
 /// matrix (XUDOT, YVDOT, NRDOT > 0, YVDOT NRDOT - YRDOT NVDOT > 0), and, with propulsion
 /// data, the tables of the X fit (w and t in [0, 1), increasing positive speeds and J, as
 /// many values as speeds, the approach speed inside the EHP table...). Empty: valid.
 std::vector<InputProblem> validate(const ShipData& ship, const WrittenAs& written = {});
+
+/// The slowest rudder rate a ship file may give [rad/s]: 0.1 deg/s, a fifth of the slowest
+/// gear SOLAS requires on any ship (the auxiliary steering gear, 15 deg one side to 15 deg
+/// the other in 60 s: 0.5 deg/s, SOLAS chapter II-1 regulation 29.4.2). At 0.1 deg/s
+/// the rudder takes 350 s to reach 35 deg, about the time a merchant ship takes for a
+/// whole turning circle: the maneuvers would measure the gear, not the ship.
+inline constexpr double kMinRudderRate = 0.1 * 3.141592653589793 / 180;
+
+/// The main steering gear of SOLAS chapter II-1 regulation 29.3.2: from 35 deg on one side
+/// to 30 deg on the other in not more than 28 s (here with the time lag, and the angles
+/// limited to steering.max_angle). "" when the gear does it, else a warning that says how
+/// long it takes.
+std::string steering_gear_warning(const SteeringGear& gear);
+inline constexpr double kSolasHardOverTime = 28.0;  ///< [s], SOLAS II-1/29.3.2
+
+/// The forces over the grid of plausible states (force_plausibility): nothing when the
+/// accelerations there stay finite and below kMaxPlausibleAcceleration; else one problem
+/// per term that dominates the worst of them, keyed by the term's coefficient
+/// ("coefficients.NVVV"), saying where, how large, and that the prediction will diverge.
+std::vector<InputProblem> force_problems(const AbkowitzModel& model, double max_rudder,
+                                         const WrittenAs& written = {});
 
 /// Every problem of a maneuver specification for `ship`: rudder angles non-zero (turning
 /// parameters positive) and within steering.max_angle, zig-zag angles and duration

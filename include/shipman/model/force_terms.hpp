@@ -1,0 +1,71 @@
+#pragma once
+/// The Abkowitz forces term by term (docs/model.md section 3): which coefficients make a
+/// force or moment what it is, and whether the forces stay finite and bounded over the
+/// states a ship can reach. Used to name the cause of a diverging run and by `check`.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "shipman/model/abkowitz.hpp"
+#include "shipman/model/coefficients.hpp"
+
+namespace shipman {
+
+/// A state in the model's non-dimensional variables: du' = (u - u0)/u, v' = v/u,
+/// r' = r L/u, and the rudder angle delta [rad].
+struct NondimState {
+  double du = 0, v = 0, r = 0, delta = 0;
+};
+
+/// The monomial a coefficient multiplies, read from its identifier: U -> du', V -> v',
+/// R -> r', D -> delta, 0 -> 1 ("NVRR" -> v' r'^2, "Y0U" -> du'). 0 for the mass terms
+/// (XUDOT, YVDOT, YRDOT, NVDOT, NRDOT), which multiply accelerations, not states.
+double term_monomial(Coef c, const NondimState& x);
+
+/// "v'^3", "du' r' delta", "1": the monomial of a coefficient as text.
+std::string term_monomial_text(Coef c);
+
+/// One term of f1, f2 or f3: its coefficient, and coefficient * monomial (non-dimensional force).
+struct ForceTerm {
+  Coef coef = Coef::X0;
+  double value = 0;
+};
+
+/// Every term of equation 'X', 'Y' or 'N' at `x`, largest |value| first. Their sum is
+/// the model's force (AbkowitzModel::forces).
+std::vector<ForceTerm> force_terms(const Coefficients& c, char equation, const NondimState& x);
+
+/// The terms that make the force: the largest, and those within a factor 10 of it; at most 3.
+std::vector<ForceTerm> dominant_terms(const Coefficients& c, char equation, const NondimState& x);
+
+/// Which of X, Y, N is largest at `x`, each divided by its own mass term (XUDOT, YVDOT,
+/// NRDOT): the force that drives the motion there.
+char largest_force(const Coefficients& c, const NondimState& x);
+
+/// "the yaw moment N" ...
+const char* equation_name(char equation);
+
+/// The largest non-dimensional acceleration a ship's forces may give at a plausible state
+/// (du'' = udot L/u^2, v'' = vdot L/u^2, r'' = rdot L^2/u^2). A real hull's are
+/// of order 1 to 10 over the grid below (the MARINER reaches 20.6 on it);
+/// 1000 means the drift angle would change by a radian in a thousandth of the time the ship
+/// takes to travel its own length: no hull does that, and the integration cannot follow it.
+inline constexpr double kMaxPlausibleAcceleration = 1000;
+
+/// Where the forces are least plausible over the grid of states: u from 0.5 u0 to 1.1 u0,
+/// v' and r' from -0.5 to 0.5 and -1 to 1 (the range of captive-model tests), the rudder
+/// from -max_angle to +max_angle; 5 values each.
+struct ForcePlausibility {
+  bool plausible = true;      ///< every acceleration finite and <= kMaxPlausibleAcceleration
+  char equation = 'N';        ///< of the largest acceleration
+  double acceleration = 0;    ///< its non-dimensional value (may be inf or NaN)
+  NondimState at;             ///< where
+  std::vector<ForceTerm> terms;  ///< the terms dominating that equation there
+};
+ForcePlausibility force_plausibility(const AbkowitzModel& model, double max_rudder);
+
+/// "du' = -0.5, v' = 0.5, r' = 1, delta = 40 deg".
+std::string describe(const NondimState& x);
+
+}  // namespace shipman

@@ -1,0 +1,132 @@
+#include "shipman/model/force_terms.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+
+#include "shipman/core/units.hpp"
+
+namespace shipman {
+namespace {
+
+bool mass_term(Coef c) { return coefficient_name(c).ends_with("DOT"); }
+
+}  // namespace
+
+char largest_force(const Coefficients& c, const NondimState& x) {
+  // Each force over its own mass term, so that the coupling of the mass matrix does not
+  // blame the sway force for a yaw moment.
+  char best = 'N';
+  double best_size = -1;
+  for (const auto& [e, mass] : {std::pair{'X', Coef::XUDOT}, {'Y', Coef::YVDOT}, {'N', Coef::NRDOT}}) {
+    double f = 0;
+    for (const ForceTerm& t : force_terms(c, e, x)) f += t.value;
+    const double size = std::isnan(f) ? INFINITY : std::abs(f / c[mass]);
+    if (size > best_size) {
+      best_size = size;
+      best = e;
+    }
+  }
+  return best;
+}
+
+double term_monomial(Coef c, const NondimState& x) {
+  if (mass_term(c)) return 0;
+  double m = 1;
+  for (const char ch : coefficient_name(c).substr(1)) {
+    switch (ch) {
+      case 'U': m *= x.du; break;
+      case 'V': m *= x.v; break;
+      case 'R': m *= x.r; break;
+      case 'D': m *= x.delta; break;
+      default: break;  // '0': the constant term
+    }
+  }
+  return m;
+}
+
+std::string term_monomial_text(Coef c) {
+  if (mass_term(c)) return "acceleration";
+  const std::string_view name = coefficient_name(c).substr(1);
+  std::string out;
+  for (const char var : {'U', 'V', 'R', 'D'}) {
+    const auto n = std::count(name.begin(), name.end(), var);
+    if (n == 0) continue;
+    if (!out.empty()) out += ' ';
+    out += var == 'U' ? "du'" : var == 'V' ? "v'" : var == 'R' ? "r'" : "delta";
+    if (n > 1) out += fmt::format("^{}", n);
+  }
+  return out.empty() ? "1" : out;
+}
+
+std::vector<ForceTerm> force_terms(const Coefficients& c, char equation, const NondimState& x) {
+  std::vector<ForceTerm> terms;
+  for (std::size_t i = 0; i < kCoefficientCount; ++i) {
+    const Coef k = static_cast<Coef>(i);
+    if (coefficient_equation(k) != equation || mass_term(k)) continue;
+    terms.push_back({k, c[k] * term_monomial(k, x)});
+  }
+  // Largest first; a NaN term (inf * 0) sorts first too: it is what broke the force.
+  std::stable_sort(terms.begin(), terms.end(), [](const ForceTerm& a, const ForceTerm& b) {
+    const double ma = std::isnan(a.value) ? INFINITY : std::abs(a.value);
+    const double mb = std::isnan(b.value) ? INFINITY : std::abs(b.value);
+    return ma > mb;
+  });
+  return terms;
+}
+
+std::vector<ForceTerm> dominant_terms(const Coefficients& c, char equation, const NondimState& x) {
+  std::vector<ForceTerm> all = force_terms(c, equation, x);
+  std::vector<ForceTerm> out;
+  if (all.empty() || all.front().value == 0) return out;
+  const double top = std::isfinite(all.front().value) ? std::abs(all.front().value) : INFINITY;
+  for (const ForceTerm& t : all) {
+    if (out.size() == 3) break;
+    const double m = std::isnan(t.value) ? INFINITY : std::abs(t.value);
+    if (!out.empty() && !(m * 10 >= top && m > 0)) break;
+    out.push_back(t);
+  }
+  return out;
+}
+
+const char* equation_name(char equation) {
+  switch (equation) {
+    case 'X': return "the surge force X";
+    case 'Y': return "the sway force Y";
+    default: return "the yaw moment N";
+  }
+}
+
+ForcePlausibility force_plausibility(const AbkowitzModel& model, double max_rudder) {
+  ForcePlausibility worst;
+  const double u0 = model.approach_speed(), L = model.length();
+  double worst_size = -1;
+  for (const double uf : {0.5, 0.65, 0.8, 0.95, 1.1})
+    for (const double vp : {-0.5, -0.25, 0.0, 0.25, 0.5})
+      for (const double rp : {-1.0, -0.5, 0.0, 0.5, 1.0})
+        for (const double df : {-1.0, -0.5, 0.0, 0.5, 1.0}) {
+          const double u = uf * u0, v = vp * u, r = rp * u / L, delta = df * max_rudder;
+          const auto a = model.accelerations(u, v, r, delta);
+          const double scale = L / (u * u);
+          const double nd[3] = {a[0] * scale, a[1] * scale, a[2] * scale * L};
+          for (int e = 0; e < 3; ++e) {
+            const double size = std::isnan(nd[e]) ? INFINITY : std::abs(nd[e]);
+            if (size > worst_size) {
+              worst_size = size;
+              worst.equation = "XYN"[e];
+              worst.acceleration = nd[e];
+              worst.at = {(u - u0) / u, vp, rp, delta};
+            }
+          }
+        }
+  worst.plausible = std::isfinite(worst.acceleration) && std::abs(worst.acceleration) <= kMaxPlausibleAcceleration;
+  worst.equation = largest_force(model.coefficients(), worst.at);
+  worst.terms = dominant_terms(model.coefficients(), worst.equation, worst.at);
+  return worst;
+}
+
+std::string describe(const NondimState& x) {
+  return fmt::format("du' = {:.3g}, v' = {:.3g}, r' = {:.3g}, delta = {:.3g} deg", x.du, x.v, x.r, units::deg(x.delta));
+}
+
+}  // namespace shipman
