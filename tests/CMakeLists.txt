@@ -67,6 +67,12 @@ shipman_cli_test(check_divergent 4 "3 maneuvers failed: the turning radius fell 
 shipman_cli_test(predict_divergent_huge_once 4 "warning: 30 maneuvers failed: the state became non-finite .*coefficients.NVVV \\(.*divergent_huge.toml:90\\) times v'\\^3 = -1.25e\\+302.*IMO zig-zag \\(4 runs\\)"
                  ${SHIPMAN_EXE} predict ${BAD}/divergent_huge.toml)
 shipman_cli_test(imo_verdict_needs_every_criterion 0 "VERDICT: MEETS ALL 12 CRITERIA WITHIN THE MODEL'S SCOPE|VERDICT: FAILS" ${SHIPMAN_EXE} imo ${MARINER})
+shipman_cli_test(imo_no_forces_no_verdict 0 "VERDICT: NO VERDICT: 12 OF 12 CRITERIA WITHIN THE MODEL'S SCOPE NOT ASSESSED \\(NONE WAS ASSESSED"
+                 ${SHIPMAN_EXE} imo ${BAD}/warn_no_forces.toml)
+shipman_cli_test(imo_no_forces_json_null 0 "\"passes\": null" ${SHIPMAN_EXE} imo ${BAD}/warn_no_forces.toml --json)
+shipman_cli_test(report_undefined_slope 0 "SLOPE OF R-D CURVE = UNDEFINED" ${SHIPMAN_EXE} predict ${BAD}/warn_no_forces.toml --no-imo --no-spiral)
+add_test(NAME cli.report_no_inf_nan
+         COMMAND bash -c "! \"$1\" predict \"$2\" 2>/dev/null | grep -Ei '(^|[^a-z])(inf|nan)([^a-z]|$)'" _ ${SHIPMAN_EXE} ${BAD}/warn_no_forces.toml)
 shipman_cli_test(warn_unstable 0 "stability criterion C = .* is not positive" ${SHIPMAN_EXE} check ${BAD}/warn_sign.toml)
 shipman_cli_test(bad_rtol_option 2 "--rtol: expected a tolerance from 1e-14 to 1e-2, found 0" ${SHIPMAN_EXE} predict ${MARINER} --rtol 0)
 shipman_cli_test(bad_zigzag_side 1 "--zigzag: expected RUDDER/HEADING" ${SHIPMAN_EXE} predict ${MARINER} --zigzag 20/20/sideways)

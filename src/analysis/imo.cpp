@@ -65,9 +65,9 @@ std::string Assessment::summary() const {
                          missing ? fmt::format(" ({} more within the model's scope not assessed)", missing) : "", tail);
     case Verdict::Incomplete: break;
   }
-  return fmt::format("no verdict: {} of {} criteria within the model's scope not assessed (the {} assessed pass; "
-                     "see the notes){}",
-                     missing, scope, done, tail);
+  return fmt::format("no verdict: {} of {} criteria within the model's scope not assessed ({}; see the notes){}",
+                     missing, scope, done ? fmt::format("the {} assessed pass", done) : std::string("none was assessed"),
+                     tail);
 }
 
 }  // namespace shipman::imo

@@ -83,6 +83,8 @@ std::string num(const std::optional<double>& v, int decimals) {
   return s;
 }
 std::string num(double v, int decimals) { return num(std::optional<double>(v), decimals); }
+/// 4 significant digits with an exponent; "–" when undefined (results.json: null).
+std::string sci(double v) { return std::isfinite(v) ? fmt::format("{:.4e}", v) : "–"; }
 std::optional<double> scaled(const std::optional<double>& v, double unit) {
   if (!v) return std::nullopt;
   return *v / unit;
@@ -355,16 +357,17 @@ std::string html_report(const Prediction& p, const std::vector<HtmlPlot>& plots)
     const Stability& s = p.stability;
     std::vector<std::vector<std::string>> st;
     if (s.complex_roots) {
-      st.push_back({"σ₁", fmt::format("{:.4e} + {:.4e} i", s.sigma1, s.sigma_imag), "non-dim."});
-      st.push_back({"σ₂", fmt::format("{:.4e} − {:.4e} i", s.sigma2, s.sigma_imag), "non-dim."});
+      st.push_back({"σ₁", sci(s.sigma1) + " + " + sci(s.sigma_imag) + " i", "non-dim."});
+      st.push_back({"σ₂", sci(s.sigma2) + " − " + sci(s.sigma_imag) + " i", "non-dim."});
     } else {
-      st.push_back({"σ₁", fmt::format("{:.4e}", s.sigma1), "non-dim."});
-      st.push_back({"σ₂", fmt::format("{:.4e}", s.sigma2), "non-dim."});
+      st.push_back({"σ₁", sci(s.sigma1), "non-dim."});
+      st.push_back({"σ₂", sci(s.sigma2), "non-dim."});
     }
-    st.push_back({"σ₃", fmt::format("{:.4e}", s.sigma3), "non-dim."});
+    st.push_back({"σ₃", sci(s.sigma3), "non-dim."});
     st.push_back({"stability criterion C = YV·NR − NV·YR",
-                  fmt::format("{:.4e} ({})", s.C, s.C > 0 ? "stable" : "unstable"), "non-dim."});
-    st.push_back({"slope of the r–δ curve at δ = 0", num(s.r_delta_slope, 4), "(deg/s)/deg"});
+                  fmt::format("{} ({})", sci(s.C), s.C > 0 ? "stable" : "unstable"), "non-dim."});
+    st.push_back({"slope of the r–δ curve at δ = 0",
+                  std::isfinite(s.r_delta_slope) ? num(s.r_delta_slope, 4) : "– (undefined: C = 0)", "(deg/s)/deg"});
     st.push_back({"neutral rudder angle", num(deg(s.neutral_rudder), 2), "deg"});
     st.push_back({"initial rudder angle of all maneuvers", num(deg(p.initial_rudder), 2), "deg"});
     page.table({th("stability"), th("value"), th("unit")}, st, "kv", "Stability roots (time in L/u₀)");

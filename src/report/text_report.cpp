@@ -298,18 +298,22 @@ std::string text_report(const Prediction& p) {
   pages.line(fmt::format("  RDOT                {:<27}{}**2/{}**2", "RADIANS/SEC/SEC", ref_speed, lpp));
   pages.line("");
   const Stability& s = p.stability;
+  // An undefined value (results.json: null) prints as UNDEFINED, never inf or nan.
+  auto sci = [](double v) { return std::isfinite(v) ? fmt::format("{:.4E}", v) : std::string("UNDEFINED"); };
   pages.line("STABILITY ROOTS");
   if (s.complex_roots) {
-    pages.line(fmt::format("  SIGMA 1 = {:.4E} + {:.4E} I", s.sigma1, s.sigma_imag));
-    pages.line(fmt::format("  SIGMA 2 = {:.4E} - {:.4E} I", s.sigma2, s.sigma_imag));
+    pages.line(fmt::format("  SIGMA 1 = {} + {} I", sci(s.sigma1), sci(s.sigma_imag)));
+    pages.line(fmt::format("  SIGMA 2 = {} - {} I", sci(s.sigma2), sci(s.sigma_imag)));
   } else {
-    pages.line(fmt::format("  SIGMA 1 = {:.4E}", s.sigma1));
-    pages.line(fmt::format("  SIGMA 2 = {:.4E}", s.sigma2));
+    pages.line(fmt::format("  SIGMA 1 = {}", sci(s.sigma1)));
+    pages.line(fmt::format("  SIGMA 2 = {}", sci(s.sigma2)));
   }
-  pages.line(fmt::format("  SIGMA 3 = {:.4E}", s.sigma3));
+  pages.line(fmt::format("  SIGMA 3 = {}", sci(s.sigma3)));
   pages.line("");
-  pages.line(fmt::format("STABILITY CRITERION = {:.4E}  ({})", s.C, s.C > 0 ? "STABLE" : "UNSTABLE"));
-  pages.line(fmt::format("SLOPE OF R-D CURVE = {:.4f} (DEG/SEC)/DEG", s.r_delta_slope));
+  pages.line(fmt::format("STABILITY CRITERION = {}  ({})", sci(s.C), s.C > 0 ? "STABLE" : "UNSTABLE"));
+  pages.line(std::isfinite(s.r_delta_slope)
+                 ? fmt::format("SLOPE OF R-D CURVE = {:.4f} (DEG/SEC)/DEG", s.r_delta_slope)
+                 : std::string("SLOPE OF R-D CURVE = UNDEFINED (THE STABILITY CRITERION IS 0)"));
   pages.line(fmt::format("NEUTRAL RUDDER ANGLE = {:.2f} DEG  (INITIAL RUDDER ANGLE OF ALL MANEUVERS {:.2f} DEG)",
                          deg(s.neutral_rudder), deg(p.initial_rudder)));
 

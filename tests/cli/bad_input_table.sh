@@ -51,4 +51,7 @@ echo
 echo "| numerical fault | command | exit | message |"
 echo "|---|---|---|---|"
 row "diverging ship (a wrong-sign coefficient)" "$exe" predict tests/cli/bad/divergent.toml --no-spiral --no-imo -o /tmp/shipman-bad-input-table
+row "diverging ship, checked" "$exe" check tests/cli/bad/divergent.toml
+row "a coefficient of 1e308" "$exe" predict tests/cli/bad/divergent_huge.toml -o /tmp/shipman-bad-input-table
+row "a coefficient of 1e308, checked" "$exe" check tests/cli/bad/divergent_huge.toml
 rm -rf /tmp/shipman-bad-input-table
