@@ -373,6 +373,10 @@ int main(int argc, char** argv) {
   std::string check_file;
   auto* check_cmd = app.add_subcommand("check", "Validate a ship file and print a one-line summary");
   check_cmd->add_option("ship", check_file, "Ship file (TOML)")->required()->check(CLI::ExistingFile);
+  check_cmd->footer(
+      "Also tests whether the ship will diverge: the forces over a grid of plausible states must stay\n"
+      "finite and bounded (else exit 1, naming the coefficients and their lines), and a short trial\n"
+      "(a 35 deg turn each way, the 20/20 zig-zag) must not diverge (else exit 4). docs/cli.md.");
   const shipman::cli::StudyCommands study_commands(app);  // `study` and `merge` (docs/study.md)
 
   try {
