@@ -2,6 +2,7 @@
 #include "shipman/report/text_report.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fmt/format.h>
 #include <fstream>
@@ -84,6 +85,8 @@ std::string num(const std::optional<double>& v, int decimals) {
   return s;
 }
 std::string num(double v, int decimals) { return num(std::optional<double>(v), decimals); }
+/// 4 significant digits with an exponent; "–" when undefined (results.json: null).
+std::string sci(double v) { return std::isfinite(v) ? fmt::format("{:.4e}", v) : "–"; }
 std::optional<double> scaled(const std::optional<double>& v, double unit) {
   if (!v) return std::nullopt;
   return *v / unit;
@@ -357,16 +360,17 @@ std::string html_report(const Prediction& p, const std::vector<HtmlPlot>& plots)
     const Stability& s = p.stability;
     std::vector<std::vector<std::string>> st;
     if (s.complex_roots) {
-      st.push_back({"σ₁", fmt::format("{:.4e} + {:.4e} i", s.sigma1, s.sigma_imag), "non-dim."});
-      st.push_back({"σ₂", fmt::format("{:.4e} − {:.4e} i", s.sigma2, s.sigma_imag), "non-dim."});
+      st.push_back({"σ₁", sci(s.sigma1) + " + " + sci(s.sigma_imag) + " i", "non-dim."});
+      st.push_back({"σ₂", sci(s.sigma2) + " − " + sci(s.sigma_imag) + " i", "non-dim."});
     } else {
-      st.push_back({"σ₁", fmt::format("{:.4e}", s.sigma1), "non-dim."});
-      st.push_back({"σ₂", fmt::format("{:.4e}", s.sigma2), "non-dim."});
+      st.push_back({"σ₁", sci(s.sigma1), "non-dim."});
+      st.push_back({"σ₂", sci(s.sigma2), "non-dim."});
     }
-    st.push_back({"σ₃", fmt::format("{:.4e}", s.sigma3), "non-dim."});
+    st.push_back({"σ₃", sci(s.sigma3), "non-dim."});
     st.push_back({"stability criterion C = YV·NR − NV·YR",
-                  fmt::format("{:.4e} ({})", s.C, s.C > 0 ? "stable" : "unstable"), "non-dim."});
-    st.push_back({"slope of the r–δ curve at δ = 0", num(s.r_delta_slope, 4), "(deg/s)/deg"});
+                  fmt::format("{} ({})", sci(s.C), s.C > 0 ? "stable" : "unstable"), "non-dim."});
+    st.push_back({"slope of the r–δ curve at δ = 0",
+                  std::isfinite(s.r_delta_slope) ? num(s.r_delta_slope, 4) : "– (undefined: C = 0)", "(deg/s)/deg"});
     st.push_back({"neutral rudder angle", num(deg(s.neutral_rudder), 2), "deg"});
     st.push_back({"initial rudder angle of all maneuvers", num(deg(p.initial_rudder), 2), "deg"});
     if (p.initial_condition == InitialCondition::StraightEquilibrium)
@@ -523,30 +527,29 @@ std::string html_report(const Prediction& p, const std::vector<HtmlPlot>& plots)
               "− value, positive when met)</h3><table class=\"imo\">");
     page.line("<thead><tr><th>criterion</th><th>paragraph</th><th>value</th><th>limit</th><th>margin</th>"
               "<th>verdict</th><th>note</th></tr></thead><tbody>");
-    int not_assessed = 0, failed = 0, assessed = 0;
     for (const imo::Criterion& c : a.criteria) {
       const std::string unit = c.unit == "L" ? " L" : c.unit == "deg" ? "°" : " " + c.unit;
       page.raw("<tr><td>" + esc(c.name) + "</td><td>" + esc(c.reference) + "</td>");
       std::string note = c.note;
       if (note.rfind("not assessed: ", 0) == 0) note.erase(0, 14);  // the verdict says it already
       if (c.assessed()) {
-        ++assessed;
-        failed += !c.passes();
         page.raw("<td>" + esc(num(*c.value, 2) + unit) + "</td><td>" + esc(num(c.limit, 2) + unit) + "</td><td>" +
                  esc(num(c.margin(), 2) + unit) + "</td>");
         page.raw(c.passes() ? "<td class=\"pass\">pass</td>" : "<td class=\"fail\">fail</td>");
       } else {
-        ++not_assessed;
         page.raw("<td>–</td><td>" + esc(num(c.limit, 2) + unit) + "</td><td>–</td><td class=\"na\">not assessed</td>");
       }
       page.raw("<td class=\"note\">" + esc(note) + "</td>");
       page.line("</tr>");
     }
     page.line("</tbody></table></div>");
-    page.line(failed ? fmt::format("<p><span class=\"fail\">Fails {} of {} assessed criteria.</span>", failed, assessed)
-                     : fmt::format("<p><span class=\"pass\">Meets all {} assessed criteria.</span>", assessed));
-    if (not_assessed) page.raw(fmt::format(" {} not assessed (see the notes).", not_assessed));
-    page.line("</p>");
+    {
+      const imo::Verdict v = a.verdict();
+      std::string sentence = a.summary();
+      sentence[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(sentence[0])));
+      page.line(fmt::format("<p><span class=\"{}\">{}.</span></p>",
+                            v == imo::Verdict::Passes ? "pass" : v == imo::Verdict::Fails ? "fail" : "na", esc(sentence)));
+    }
     if (!p.imo->initial.empty()) {
       std::vector<std::vector<std::string>> rows;
       for (const InitialTurningResult& r : p.imo->initial) {

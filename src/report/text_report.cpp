@@ -135,15 +135,12 @@ std::string imo_table(const ImoResult& imo, bool imperial) {
   line("");
   line(fmt::format("{:<56}{:>7}{:>10}{:>10}{:>10}  {}", "CRITERION", "PARA.", "VALUE", "LIMIT", "MARGIN", "VERDICT"));
   line("");
-  int not_assessed = 0, failed = 0;
   for (const imo::Criterion& c : a.criteria) {
     const std::string unit = c.unit == "L" ? " L" : " D";
     auto cell = [&](const std::optional<double>& v) {
       return v ? fmt::format("{:>10}", fmt::format("{:.2f}{}", *v, unit)) : fmt::format("{:>10}", "-");
     };
     const char* verdict = !c.assessed() ? "NOT ASSESSED" : c.passes() ? "PASS" : "FAIL";
-    not_assessed += !c.assessed();
-    failed += c.assessed() && !c.passes();
     line(fmt::format("{:<56}{:>7}{}{}{}  {}", upper(c.name), c.reference, cell(c.value), cell(c.limit),
                      c.assessed() ? cell(c.margin()) : cell(std::nullopt), verdict));
     if (!c.assessed() && !c.note.empty()) line("      " + upper(c.note));
@@ -151,11 +148,7 @@ std::string imo_table(const ImoResult& imo, bool imperial) {
   line("");
   line("(VALUES IN SHIP LENGTHS L OR IN DEG (D); MARGIN = LIMIT - VALUE, POSITIVE WHEN THE CRITERION IS MET)");
   line("");
-  if (failed)
-    line(fmt::format("VERDICT: FAILS {} OF {} ASSESSED CRITERIA", failed, a.criteria.size() - not_assessed));
-  else
-    line(fmt::format("VERDICT: MEETS ALL {} ASSESSED CRITERIA", a.criteria.size() - not_assessed));
-  if (not_assessed) line(fmt::format("         ({} NOT ASSESSED, SEE ABOVE)", not_assessed));
+  line("VERDICT: " + upper(a.summary()));
   line("");
   line("INITIAL TURNING (10 DEG RUDDER, TO 10 DEG CHANGE OF HEADING)");
   line(fmt::format("{:>10}{:>10}{:>14}{:>12}{:>10}", "RUDDER", "TIME", "DISTANCE", "ADVANCE", "DIST/L"));
@@ -305,18 +298,22 @@ std::string text_report(const Prediction& p) {
   pages.line(fmt::format("  RDOT                {:<27}{}**2/{}**2", "RADIANS/SEC/SEC", ref_speed, lpp));
   pages.line("");
   const Stability& s = p.stability;
+  // An undefined value (results.json: null) prints as UNDEFINED, never inf or nan.
+  auto sci = [](double v) { return std::isfinite(v) ? fmt::format("{:.4E}", v) : std::string("UNDEFINED"); };
   pages.line("STABILITY ROOTS");
   if (s.complex_roots) {
-    pages.line(fmt::format("  SIGMA 1 = {:.4E} + {:.4E} I", s.sigma1, s.sigma_imag));
-    pages.line(fmt::format("  SIGMA 2 = {:.4E} - {:.4E} I", s.sigma2, s.sigma_imag));
+    pages.line(fmt::format("  SIGMA 1 = {} + {} I", sci(s.sigma1), sci(s.sigma_imag)));
+    pages.line(fmt::format("  SIGMA 2 = {} - {} I", sci(s.sigma2), sci(s.sigma_imag)));
   } else {
-    pages.line(fmt::format("  SIGMA 1 = {:.4E}", s.sigma1));
-    pages.line(fmt::format("  SIGMA 2 = {:.4E}", s.sigma2));
+    pages.line(fmt::format("  SIGMA 1 = {}", sci(s.sigma1)));
+    pages.line(fmt::format("  SIGMA 2 = {}", sci(s.sigma2)));
   }
-  pages.line(fmt::format("  SIGMA 3 = {:.4E}", s.sigma3));
+  pages.line(fmt::format("  SIGMA 3 = {}", sci(s.sigma3)));
   pages.line("");
-  pages.line(fmt::format("STABILITY CRITERION = {:.4E}  ({})", s.C, s.C > 0 ? "STABLE" : "UNSTABLE"));
-  pages.line(fmt::format("SLOPE OF R-D CURVE = {:.4f} (DEG/SEC)/DEG", s.r_delta_slope));
+  pages.line(fmt::format("STABILITY CRITERION = {}  ({})", sci(s.C), s.C > 0 ? "STABLE" : "UNSTABLE"));
+  pages.line(std::isfinite(s.r_delta_slope)
+                 ? fmt::format("SLOPE OF R-D CURVE = {:.4f} (DEG/SEC)/DEG", s.r_delta_slope)
+                 : std::string("SLOPE OF R-D CURVE = UNDEFINED (THE STABILITY CRITERION IS 0)"));
   pages.line(fmt::format("NEUTRAL RUDDER ANGLE = {:.2f} DEG  (INITIAL RUDDER ANGLE OF ALL MANEUVERS {:.2f} DEG)",
                          deg(s.neutral_rudder), deg(p.initial_rudder)));
   if (p.initial_condition == InitialCondition::StraightEquilibrium)
