@@ -7,7 +7,7 @@ cd "$(dirname "$0")"
 BUILD_DIR=${BUILD_DIR:-build}
 packages=(g++ cmake ninja-build pkg-config libtomlplusplus-dev libcli11-dev libfmt-dev
           nlohmann-json3-dev libeigen3-dev libboost-dev libgtest-dev libbenchmark-dev python3
-          libplplot-dev plplot-driver-cairo chromium fonts-dejavu-core)
+          libplplot-dev plplot-driver-cairo chromium fonts-dejavu-core poppler-utils)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

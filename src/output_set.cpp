@@ -33,18 +33,26 @@ std::vector<NamedOutput> prediction_text_outputs(const Prediction& p) {
   auto whole = [](std::function<std::string()> render) {
     return PiecewiseContent{1, [render](std::size_t, std::string& text) { text += render(); }};
   };
+  // Histories as docs/results.md section 5 says: every sample, or at the interval asked for.
+  const HistorySampling sampling = history_sampling(p.options.history.interval, p.options.integrator);
+  const auto table = [&](const Trajectory& tr) { return history_csv_pieces(HistoryTable{history_rows(tr, sampling)}); };
   add("report.txt", whole([&p] { return text_report(p); }));
   add("results.json", whole([&p] { return results_json(p).dump(1) + "\n"; }));
   for (const auto& t : p.turning_circles)
-    add(fmt::format("turning_{}.csv", angle_tag(t.run.command)), history_csv_pieces(t.run.trajectory));
+    add(fmt::format("turning_{}.csv", angle_tag(t.run.command)), table(t.run.trajectory));
   for (const auto& z : p.zigzags)
     add(fmt::format("zigzag_{:g}_{:g}_{}.csv", name_degrees(z.run.spec.rudder), name_degrees(z.run.spec.heading),
                     z.run.spec.first_side < 0 ? "starboard" : "port"),
-        history_csv_pieces(z.run.trajectory));
-  if (p.spiral) add("spiral.csv", history_csv_pieces(p.spiral->run.trajectory));
+        table(z.run.trajectory));
+  if (p.spiral)
+    add("spiral.csv", history_csv_pieces(spiral_history(
+                          p.spiral->run, p.spec.spiral.value_or(SpiralSpec{}).steady_window, sampling)));
   for (const auto& r : p.pull_outs)
-    add(fmt::format("pull_out_{}.csv", angle_tag(r.run.rudder)), history_csv_pieces(r.run.trajectory));
-  if (p.reverse_spiral) add("reverse_spiral.csv", history_csv_pieces(p.reverse_spiral->trajectory));
+    add(fmt::format("pull_out_{}.csv", angle_tag(r.run.rudder)), history_csv_pieces(pull_out_history(r.run, sampling)));
+  if (p.reverse_spiral)
+    add("reverse_spiral.csv",
+        history_csv_pieces(reverse_spiral_history(
+            *p.reverse_spiral, history_sampling(p.options.history.reverse_spiral_interval, p.options.integrator))));
   return files;
 }
 

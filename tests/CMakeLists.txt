@@ -9,6 +9,7 @@ add_executable(shipman_tests
   unit/test_imo.cpp
   unit/test_output_files.cpp
   unit/test_output_set.cpp
+  unit/test_history_csv.cpp
   unit/test_validate.cpp
   golden/test_xfit.cpp
   golden/test_stability.cpp
@@ -58,6 +59,15 @@ shipman_cli_test(warn_coefficient_magnitude 0 "warn_magnitude.toml:89: coefficie
                  ${SHIPMAN_EXE} check ${BAD}/warn_magnitude.toml)
 shipman_cli_test(warn_unstable 0 "stability criterion C = .* is not positive" ${SHIPMAN_EXE} check ${BAD}/warn_sign.toml)
 shipman_cli_test(bad_rtol_option 2 "--rtol: expected a tolerance from 1e-14 to 1e-2, found 0" ${SHIPMAN_EXE} predict ${MARINER} --rtol 0)
+# Histories at an interval and the plot convention (docs/results.md section 5, docs/plots.md section 1).
+shipman_cli_test(bad_history_interval_form 2 "--history-interval: expected a number of seconds or \"step\", found \"often\""
+                 ${SHIPMAN_EXE} predict ${MARINER} --history-interval often)
+shipman_cli_test(bad_history_interval_range 2 "--history-interval: expected an interval in seconds, 1e-3 to 1e5 .*found -1"
+                 ${SHIPMAN_EXE} predict ${MARINER} --history-interval -1)
+shipman_cli_test(bad_history_interval_classic 1 "--history-interval: with the classic integrator, a whole number of its 1 s steps, found 2.5"
+                 ${SHIPMAN_EXE} predict ${MARINER} --classic --history-interval 2.5)
+shipman_cli_test(bad_plot_convention 2 "--plot-convention: .*starboard-positive"
+                 ${SHIPMAN_EXE} predict ${MARINER} --plot-convention starboard)
 shipman_cli_test(bad_zigzag_side 1 "--zigzag: expected RUDDER/HEADING" ${SHIPMAN_EXE} predict ${MARINER} --zigzag 20/20/sideways)
 shipman_cli_test(bad_spiral_dsm_count 1 "--spiral-dsm: expected 4 angles DSM1..DSM4, found 3" ${SHIPMAN_EXE} predict ${MARINER} --spiral-dsm 25,0,-25)
 shipman_cli_test(bad_turning_rudder 1 "--turning-rudders: rudder angle 50 deg exceeds steering.max_angle \\(40 deg\\)" ${SHIPMAN_EXE} predict ${MARINER} --turning-rudders 50)
@@ -98,6 +108,8 @@ foreach(case_regex
 endforeach()
 
 add_test(NAME cli.sigint_keeps_outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/sigint.sh ${SHIPMAN_EXE} ${MARINER})
+add_test(NAME cli.histories COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/histories.sh ${SHIPMAN_EXE} ${MARINER})
+set_tests_properties(cli.histories PROPERTIES TIMEOUT 180)
 add_test(NAME cli.outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/outputs.sh ${SHIPMAN_EXE} ${MARINER} ${BAD}/divergent.toml)
 
 # Studies (issue 4)

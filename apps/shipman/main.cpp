@@ -39,6 +39,8 @@ struct PredictArgs {
   std::string interpolation;
   std::string initial_rudder;
   std::string printed_distances;
+  std::string history_interval;        ///< "" (default), "step" or seconds
+  std::string plot_convention;
   std::vector<double> turning_rudders;
   std::vector<double> turning_circles;
   std::vector<std::string> zigzags;
@@ -110,6 +112,7 @@ std::string cli_option(const std::string& key) {
       {"options.step_s", "--step"},
       {"options.rtol", "--rtol"},
       {"options.max_step_s", "--max-step"},
+      {"options.history_interval_s", "--history-interval"},
   };
   for (const auto& [k, option] : kOptions)
     if (key.compare(0, k.size(), k) == 0) return std::string(option);
@@ -132,6 +135,15 @@ int run_predict(const PredictArgs& a) {
   if (!a.interpolation.empty()) options.interpolation = *parse_name<Interpolation>(a.interpolation);
   if (!a.initial_rudder.empty()) options.initial_rudder = *parse_name<InitialRudder>(a.initial_rudder);
   if (!a.printed_distances.empty()) options.printed_distances = *parse_name<PrintedDistances>(a.printed_distances);
+  if (!a.plot_convention.empty()) options.plot_convention = *parse_name<PlotConvention>(a.plot_convention);
+  if (!a.history_interval.empty()) {  // the form is checked by its validator; the value by validate()
+    options.history.interval = a.history_interval == "step" ? 0.0 : std::stod(a.history_interval);
+    options.history.reverse_spiral_interval = options.history.interval;
+  }
+  if (std::vector<InputProblem> problems = validate(options); !problems.empty()) {
+    for (InputProblem& q : problems) q.key = cli_option(q.key);
+    throw InputError(problems);
+  }
 
   PredictionSpec spec = file.maneuvers;
   if (!a.turning_rudders.empty()) {
@@ -278,6 +290,23 @@ static CLI::Validator bounds_validator(std::string (*problem)(double), std::stri
 }
 static const CLI::Validator kToleranceRange = bounds_validator(shipman::tolerance_problem, "1e-14..1e-2");
 static const CLI::Validator kStepRange = bounds_validator(shipman::classic_step_problem, "1e-6..100");
+static const CLI::Validator kHistoryInterval(
+    [](std::string& text) -> std::string {
+      if (text == "step") return {};
+      double v = 0;
+      try {
+        std::size_t used = 0;
+        v = std::stod(text, &used);
+        if (used != text.size()) throw std::invalid_argument(text);
+      } catch (const std::exception&) {
+        return "expected a number of seconds or \"step\", found \"" + text + "\"";
+      }
+      if (v == 0) return "expected a number of seconds or \"step\" (for every step), found " + text;
+      if (const std::string why = shipman::history_interval_problem(v, {}); !why.empty())
+        return why.substr(0, why.rfind(", found ")) + ", found " + text;
+      return {};
+    },
+    "S|step");
 static const CLI::Validator kMaxStepRange = bounds_validator(shipman::max_step_problem, "1e-6..1e4");
 
 int main(int argc, char** argv) {
@@ -319,6 +348,15 @@ int main(int argc, char** argv) {
                           "Page-4 distances in the reports: rounded (default) or truncated toward zero as XPMC "
                           "printed them (default with --classic)")
       ->check(CLI::IsMember(shipman::names_of<shipman::PrintedDistances>()));
+  predict_cmd->add_option("--history-interval", a.history_interval,
+                          "CSV and results.json histories: one sample every S seconds (with --classic a whole "
+                          "number of steps), or \"step\" for every integrator step; default every step, the "
+                          "reverse spiral every 1 s")
+      ->check(kHistoryInterval);
+  predict_cmd->add_option("--plot-convention", a.plot_convention,
+                          "Signs on the plots: internal (default; rudder + to port, heading + to starboard) or "
+                          "starboard-positive (rudder + to starboard too); the files keep the internal signs")
+      ->check(CLI::IsMember(shipman::names_of<shipman::PlotConvention>()));
   predict_cmd->add_option("--turning-rudders", a.turning_rudders,
                           "Rudder angles [deg] of the turning-parameter table, each run to port and starboard")
       ->delimiter(',');

@@ -50,12 +50,25 @@ enum class PrintedDistances {
   Truncated,  ///< toward zero, as XPMC printed them (docs/report.md); the steady radius is rounded
 };
 
+/// How the CSV and results.json time histories are sampled (docs/results.md section 5).
+struct HistoryOptions {
+  /// [s] > 0: one sample at t = 0, S, 2S, ... up to the run's end, from the integration
+  /// (the adaptive integrator's interpolant; with the classic integrator a whole multiple
+  /// of its step, the steps themselves); 0: every recorded sample.
+  double interval = 0;
+  /// The same for the reverse spiral, whose every-step history is long (15 MB); with the
+  /// classic integrator rounded to a whole number of steps.
+  double reverse_spiral_interval = 1;
+};
+
 struct PredictionOptions {
   IntegratorOptions integrator;
   Interpolation interpolation = Interpolation::QuarticInJ2;
   InitialRudder initial_rudder = InitialRudder::Neutral;
   EventLocation events = EventLocation::Interpolated;  ///< how page-4 events are dated
   PrintedDistances printed_distances = PrintedDistances::Rounded;  ///< report style of page 4
+  HistoryOptions history;                                 ///< sampling of the written histories
+  PlotConvention plot_convention = PlotConvention::Internal;  ///< signs of the rudder on the plots
 };
 
 /// The options that reproduce the 1965 program: the classic integrator with dt = 1 s,

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "shipman/core/units.hpp"
+#include "shipman/io/history_csv.hpp"
 #include "shipman/io/names.hpp"
 
 namespace shipman {
@@ -103,9 +104,9 @@ ordered_json imo_json(const ImoResult& imo) {
   return o;
 }
 
-ordered_json history_json(const Trajectory& trajectory) {
+ordered_json history_json(const Trajectory& trajectory, const PredictionOptions& options) {
   ordered_json rows = ordered_json::array();
-  for (const Sample& s : trajectory.samples()) {
+  for (const HistoryRow& s : history_rows(trajectory, history_sampling(options.history.interval, options.integrator))) {
     ordered_json row;
     row["t_s"] = number(s.t);
     row["rudder_deg"] = number(deg(s.rudder));
@@ -139,6 +140,8 @@ ordered_json results_json(const Prediction& p) {
     o["open_water_interpolation"] = name_of(p.options.interpolation);
     o["events"] = name_of(p.options.events);
     o["printed_distances"] = name_of(p.options.printed_distances);
+    o["history_interval_s"] = p.options.history.interval;
+    o["reverse_spiral_history_interval_s"] = p.options.history.reverse_spiral_interval;
     o["initial_condition"] = name_of(p.ship.initial_condition);
     o["initial_rudder_deg"] = number(deg(p.initial_rudder));
     o["initial_drift_deg"] = number(deg(p.initial_state.drift()));
@@ -232,7 +235,7 @@ ordered_json results_json(const Prediction& p) {
       ordered_json c;
       c["rudder_deg"] = given_degrees(t.run.command);
       c["run"] = run_status(t.run.result);
-      c["history"] = history_json(t.run.trajectory);
+      c["history"] = history_json(t.run.trajectory, p.options);
       circles.push_back(std::move(c));
     }
     j["turning_circles"] = circles;
@@ -246,7 +249,7 @@ ordered_json results_json(const Prediction& p) {
       o["reach_times_s"] = numbers(z.measures.reach_times);
       o["period_s"] = number(z.measures.period);
       o["run"] = run_status(z.run.result);
-      o["history"] = history_json(z.run.trajectory);
+      o["history"] = history_json(z.run.trajectory, p.options);
       zz.push_back(std::move(o));
     }
     j["zigzags"] = zz;
@@ -281,7 +284,7 @@ ordered_json results_json(const Prediction& p) {
       o["release_yaw_rate_deg_s"] = number(deg(r.measures.release_yaw_rate));
       o["residual_yaw_rate_deg_s"] = number(deg(r.measures.residual_yaw_rate));
       o["run"] = run_status(r.run.result);
-      o["history"] = history_json(r.run.trajectory);
+      o["history"] = history_json(r.run.trajectory, p.options);
       pulls.push_back(std::move(o));
     }
     j["pull_outs"] = pulls;

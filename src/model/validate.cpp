@@ -230,12 +230,29 @@ std::string max_step_problem(double seconds) {
   return bounded(seconds, 1e-6, 1e4, "a largest step in seconds, 1e-6 to 1e4");
 }
 
+std::string history_interval_problem(double seconds, const IntegratorOptions& integrator) {
+  if (seconds == 0) return {};
+  if (auto why = bounded(seconds, 1e-3, 1e5, "an interval in seconds, 1e-3 to 1e5 (or 0 for every step)"); !why.empty())
+    return why;
+  if (integrator.kind == IntegratorKind::Classic) {
+    const double steps = seconds / integrator.classic_step;
+    if (std::abs(steps - std::round(steps)) > 1e-9 * std::max(1.0, steps) || std::round(steps) < 1)
+      return fmt::format("with the classic integrator, a whole number of its {:g} s steps, found {:g}",
+                         integrator.classic_step, seconds);
+  }
+  return {};
+}
+
 std::vector<InputProblem> validate(const PredictionOptions& o) {
   Problems P;
   if (auto why = classic_step_problem(o.integrator.classic_step); !why.empty()) P.add("options.step_s", why);
   if (auto why = tolerance_problem(o.integrator.rel_tol); !why.empty()) P.add("options.rtol", why);
   else if (auto why_abs = tolerance_problem(o.integrator.abs_tol); !why_abs.empty()) P.add("options.rtol", why_abs);
   if (auto why = max_step_problem(o.integrator.max_step); !why.empty()) P.add("options.max_step_s", why);
+  if (auto why = history_interval_problem(o.history.interval, o.integrator); !why.empty())
+    P.add("options.history_interval_s", why);
+  else if (auto why_reverse = history_interval_problem(o.history.reverse_spiral_interval, {}); !why_reverse.empty())
+    P.add("options.history_interval_s", why_reverse);
   return P.list;
 }
 

@@ -24,6 +24,10 @@ const std::vector<PlotColor>& plot_palette() {
   return palette;
 }
 
+const char* plot_convention_name(PlotConvention convention) {
+  return convention == PlotConvention::StarboardPositive ? "starboard-positive" : "internal";
+}
+
 int series_color(std::size_t i) { return kSeriesColor0 + static_cast<int>(i % kSeriesColors); }
 
 std::string color_hex(int palette_index) {

@@ -19,6 +19,25 @@ std::string subtitle_with(const PlotSettings& s, const std::string& extra) {
   return s.subtitle + "  —  " + extra;
 }
 
+double rudder_sign(const PlotSettings& s) { return s.convention == PlotConvention::StarboardPositive ? -1.0 : 1.0; }
+
+std::string rudder_axis_sides(const PlotSettings& s) {
+  return s.convention == PlotConvention::StarboardPositive ? "(← port | starboard →)" : "(← starboard | port →)";
+}
+
+std::string rudder_positive(const PlotSettings& s) {
+  return s.convention == PlotConvention::StarboardPositive ? "rudder + to starboard" : "rudder + to port";
+}
+
+void state_convention(Figure& f, const PlotSettings& s) {
+  f.convention = s.convention;
+  f.convention_note = s.convention == PlotConvention::StarboardPositive
+                          ? "Signs: rudder δ, heading ψ, yaw rate r and transfer + to starboard "
+                            "(plot convention starboard-positive; the files keep rudder + to port)"
+                          : "Signs: rudder δ + to port; heading ψ, yaw rate r and transfer + to starboard "
+                            "(shipman's internal convention)";
+}
+
 PlotLine marker(std::string legend, double x, double y, const char* symbol, int color, double scale) {
   PlotLine m;
   m.legend = std::move(legend);

@@ -38,6 +38,18 @@ void sample_densely(const Trajectory& tr, double t0, double t1, F&& f, int max_p
 /// The settings' subtitle and `extra`, joined by a dash when both are there.
 std::string subtitle_with(const PlotSettings& s, const std::string& extra);
 
+/// +1, or -1 when the plots show the rudder starboard-positive: multiplies a rudder angle.
+double rudder_sign(const PlotSettings& s);
+
+/// "(← starboard | port →)" for an axis of rudder angle, as the convention draws it.
+std::string rudder_axis_sides(const PlotSettings& s);
+
+/// "rudder + to port" or "rudder + to starboard".
+std::string rudder_positive(const PlotSettings& s);
+
+/// Sets f.convention and the note of the signs written on every plot.
+void state_convention(Figure& f, const PlotSettings& s);
+
 /// A marker set of one point (none when x or y is not finite): `symbol` in `color`.
 PlotLine marker(std::string legend, double x, double y, const char* symbol, int color = 1, double scale = 1.0);
 

@@ -223,6 +223,34 @@ figcaption { font-size: 0.9em; color: #333; padding: 0.3em 0.2em 0; }
 details { margin: 0.3em 0 1em; }
 summary { cursor: pointer; color: #333; }
 footer { margin-top: 3em; color: #555; font-size: 0.9em; }
+/* Printed (docs/plots.md section 4): A4 pages; a table, a plot or a caption with its table
+   never split; each chapter on a new page; the plots as wide as the text, no taller than
+   half a page; the collapsed histories (in the CSV files) and the file links left out. */
+@page { size: A4 portrait; margin: 14mm 13mm 15mm; }
+@media print {
+  body { font-size: 8.6pt; line-height: 1.3; max-width: none; margin: 0; padding: 0; }
+  h1 { font-size: 15pt; }
+  h2 { font-size: 12pt; margin: 0 0 0.5em; break-after: avoid-page; }
+  section { break-before: page; }
+  section#ship, section#warnings { break-before: auto; }
+  h3, h3 + .note { break-after: avoid-page; }
+  nav ol { columns: 2; }
+  .row { display: block; }
+  .block { overflow: visible; break-inside: avoid-page; }
+  table { break-inside: avoid-page; }
+  tr, th, td { break-inside: avoid-page; }
+  thead { display: table-header-group; }
+  table { font-size: 8pt; line-height: 1.25; }
+  th, td { padding: 0.08em 0.45em; }
+  table.imo td.note { min-width: 12em; }
+  .figures { display: block; margin: 0.4em 0; }
+  figure { break-inside: avoid-page; border: none; padding: 0; margin: 0 0 0.8em; }
+  figure img { width: auto; height: auto; max-width: 100%; max-height: 112mm; margin: 0 auto; }
+  figcaption { text-align: center; }
+  .files, details { display: none; }
+  a { color: inherit; text-decoration: none; }
+  footer { margin-top: 1.5em; break-inside: avoid-page; }
+}
 )";
 
 }  // namespace

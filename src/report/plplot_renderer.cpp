@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 #include <mutex>
 #include <plplot/plstream.h>
+#include <unistd.h>
 
 #include "report/markup.hpp"
 #include "report/value_range.hpp"
@@ -44,6 +45,76 @@ const char* device_of(PlotFormat f) {
 int plplot_exit_handler(const char* message) {
   throw OutputError(std::string("PLplot failed: ") + (message ? message : "unknown error"));
 }
+
+/// The messages of PLplot's plabort() during one drawing (it goes on after them, with
+/// the call that failed skipped: the drawing is wrong, so it is a failure).
+std::string& plplot_aborts() {
+  static std::string text;
+  return text;
+}
+void plplot_abort_handler(const char* message) {
+  plplot_aborts() += message ? message : "unknown error";
+  plplot_aborts() += "; ";
+}
+
+/// Holds what PLplot prints to stderr (plwarn() writes there directly, with no handler)
+/// while it draws one figure: file descriptor 2 goes to an unlinked temporary file, and
+/// text() gives back what was written, trimmed. Plotting runs on one thread, under the
+/// PLplot mutex; shipman writes nothing else to stderr meanwhile.
+class StderrCapture {
+ public:
+  StderrCapture() {
+    std::fflush(stderr);
+    char name[] = "/tmp/shipman-plplot-XXXXXX";
+    file_ = ::mkstemp(name);
+    if (file_ < 0) return;  // nothing captured: PLplot's lines would show, the checks still apply
+    ::unlink(name);
+    saved_ = ::dup(2);
+    if (saved_ < 0 || ::dup2(file_, 2) < 0) restore();
+  }
+  ~StderrCapture() {
+    restore();
+    if (file_ >= 0) ::close(file_);
+  }
+  StderrCapture(const StderrCapture&) = delete;
+  StderrCapture& operator=(const StderrCapture&) = delete;
+
+  /// Ends the capture; what PLplot wrote, with its blank lines and "***" banners removed.
+  std::string text() {
+    restore();
+    std::string all;
+    if (file_ < 0) return all;
+    char buf[4096];
+    for (off_t at = 0;;) {
+      const ssize_t n = ::pread(file_, buf, sizeof buf, at);
+      if (n <= 0 || all.size() > 65536) break;
+      all.append(buf, static_cast<std::size_t>(n));
+      at += n;
+    }
+    std::string out;
+    std::size_t start = 0;
+    while (start < all.size()) {
+      std::size_t end = all.find('\n', start);
+      if (end == std::string::npos) end = all.size();
+      std::string line = all.substr(start, end - start);
+      start = end + 1;
+      if (line.empty() || line.rfind("***", 0) == 0) continue;
+      out += (out.empty() ? "" : "; ") + line;
+    }
+    return out;
+  }
+
+ private:
+  void restore() {
+    if (saved_ >= 0) {
+      std::fflush(stderr);
+      ::dup2(saved_, 2);
+      ::close(saved_);
+      saved_ = -1;
+    }
+  }
+  int file_ = -1, saved_ = -1;
+};
 
 std::vector<std::string> available_devices() {
   // PLplot exits the process when it finds no driver at all: look first, and route any
@@ -163,7 +234,9 @@ PlotFrame draw(plstream& pls, const Figure& f, double width, double height, doub
   }
   const double legend_h =
       f.legend == LegendPlace::Below && !entries.empty() ? (nrow * 2.1 + 1.6) : 0.0;
-  double vy0 = (x_label_disp + 1.3 + legend_h + (legend_h > 0 ? 0.6 : 0)) * line_y;
+  constexpr double kNoteSize = 0.7;  // the convention note at the page's foot, relative
+  const double note_h = f.convention_note.empty() ? 0.0 : 1.3 * kNoteSize + 0.3;
+  double vy0 = (x_label_disp + 1.3 + legend_h + (legend_h > 0 ? 0.6 : 0) + note_h) * line_y;
   double vy1 = 1 - (f.subtitle.empty() ? 2.6 : 4.0) * line_y;
   pls.vpor(vx0, vx1, vy0, vy1);
   double x0 = f.x_min, x1 = f.x_max, y0 = f.y_min, y1 = f.y_max;
@@ -250,6 +323,16 @@ PlotFrame draw(plstream& pls, const Figure& f, double width, double height, doub
   pls.mtex("t", f.subtitle.empty() ? 1.0 : 2.3 * 1.15 / title_size, 0.5, 0.5, f.title.c_str());
   pls.schr(ch * subtitle_size, 1.0);
   if (!f.subtitle.empty()) pls.mtex("t", 0.9 * 0.85 / subtitle_size, 0.5, 0.5, f.subtitle.c_str());
+  // The signs the plot is drawn in, right-aligned at the page's foot.
+  if (!f.convention_note.empty()) {
+    pls.col0(kAnnotationColor);
+    const double size = fitting(f.convention_note, kNoteSize);
+    pls.schr(ch * size, 1.0);
+    // mtex's displacement is in character heights of the current size, from the box.
+    const double foot = vy0 / line_y - 0.75 * kNoteSize;  // [axis-label heights] to the baseline
+    pls.mtex("b", foot / size, 1.0, 1.0, f.convention_note.c_str());
+    pls.col0(1);
+  }
   pls.schr(ch, 1.0);
 
   // Legend.
@@ -307,18 +390,61 @@ void check_plot_drivers(const std::vector<PlotFormat>& formats) {
   require_devices(formats);
 }
 
+std::string figure_drawing_problem(const Figure& f) {
+  // PLplot works in 32-bit device coordinates and prints its own warnings for a window it
+  // cannot use: such a figure is refused before PLplot sees it.
+  static constexpr double kLargest = 1e15;
+  auto axis = [](const char* name, double lo, double hi) -> std::string {
+    if (!std::isfinite(lo) || !std::isfinite(hi))
+      return fmt::format("the {} axis range {:g} .. {:g} is not finite", name, lo, hi);
+    if (!(lo < hi)) return fmt::format("the {} axis range {:g} .. {:g} is empty", name, lo, hi);
+    if (std::max(std::abs(lo), std::abs(hi)) > kLargest)
+      return fmt::format("the {} axis range {:.3g} .. {:.3g} is beyond what can be drawn (|limit| <= {:g})", name,
+                         lo, hi, kLargest);
+    if ((hi - lo) <= 1e-12 * std::max(std::abs(lo), std::abs(hi)))
+      return fmt::format("the {} axis range {:.17g} .. {:.17g} is too narrow to draw", name, lo, hi);
+    return {};
+  };
+  std::string why = axis("x", f.x_min, f.x_max);
+  if (why.empty()) why = axis("y", f.y_min, f.y_max);
+  if (why.empty() && !(f.aspect > 0.05 && f.aspect < 20))
+    why = fmt::format("its aspect ratio {:g} is outside 0.05 .. 20", f.aspect);
+  // A plot of nothing would be a blank page that looks like a result.
+  const bool any_point = std::any_of(f.lines.begin(), f.lines.end(), [](const PlotLine& l) {
+    for (std::size_t k = 0; k < l.x.size() && k < l.y.size(); ++k)
+      if (std::isfinite(l.x[k]) && std::isfinite(l.y[k])) return true;
+    return false;
+  });
+  if (why.empty() && !any_point) why = "it has no finite point to draw";
+  return why;
+}
+
 PlotFrame render_figure(const Figure& f, PlotFormat format, const fs::path& file, int png_width) {
   std::lock_guard lock(plplot_mutex());
   require_devices({format});
+  if (const std::string why = figure_drawing_problem(f); !why.empty())
+    throw OutputError(fmt::format("cannot draw the plot {} (\"{}\"): {}", f.name, f.title, why));
   const double ref_width = 900;  // page width of SVG/PDF [pt]
   const auto [pw, ph] = png_size(f, png_width);
   const double width = format == PlotFormat::Png ? pw : ref_width;
   const double height = format == PlotFormat::Png ? ph : std::round(ref_width * f.aspect);
   const double scale = width / ref_width;
   plsexit(plplot_exit_handler);
+  plsabort(plplot_abort_handler);
+  plplot_aborts().clear();
+  struct Reset {
+    ~Reset() {
+      plsexit(nullptr);
+      plsabort(nullptr);
+    }
+  } reset;
   PlotFrame frame;
+  StderrCapture captured;
   {
     plstream pls;
+    PLINT error_code = 0;
+    char error_message[320] = "";
+    pls.sError(&error_code, error_message);  // plabort() then writes here, not to stderr
     pls.sdev(device_of(format));
     pls.sfnam(file.c_str());
     pls.spage(0, 0, static_cast<PLINT>(width), static_cast<PLINT>(height), 0, 0);
@@ -328,7 +454,14 @@ PlotFrame render_figure(const Figure& f, PlotFormat format, const fs::path& file
     pls.init();
     frame = draw(pls, f, width, height, scale);
   }  // ~plstream ends the stream and closes the file
-  plsexit(nullptr);
+  std::string printed = captured.text();
+  if (!plplot_aborts().empty() || !printed.empty()) {
+    std::string said = plplot_aborts();
+    if (!printed.empty()) said += printed;
+    else said.resize(said.size() - 2);
+    throw OutputError(fmt::format("cannot draw the plot {} (\"{}\") as {}: PLplot: {}", f.name, f.title,
+                                  file.filename().string(), said));
+  }
   std::error_code ec;
   if (fs::file_size(file, ec) == 0 || ec)
     throw OutputError(fmt::format("cannot write {}: PLplot produced no output with the {} driver", file.string(),
@@ -342,9 +475,9 @@ std::string svg_with_metadata(std::string svg, const Figure& f, const PlotFrame&
   if (end == std::string::npos) throw OutputError("PLplot wrote an SVG without an <svg> element for " + f.name);
   std::string meta = "\n<title>" + xml_escape(f.title) + "</title>\n<metadata id=\"shipman-plot\">\n";
   meta += fmt::format(R"(<plot xmlns="urn:shipman:plot:1" name="{}" group="{}" title="{}" x_label="{}" y_label="{}" )"
-                      R"(equal_scales="{}" box="{:.3f} {:.3f} {:.3f} {:.3f}" window="{:.17g} {:.17g} {:.17g} {:.17g}">)",
+                      R"(convention="{}" convention_note="{}" equal_scales="{}" box="{:.3f} {:.3f} {:.3f} {:.3f}" window="{:.17g} {:.17g} {:.17g} {:.17g}">)",
                       xml_escape(f.name), xml_escape(f.group), xml_escape(f.title), xml_escape(f.x_label),
-                      xml_escape(f.y_label), f.equal_scales ? "true" : "false", fr.left, fr.top, fr.right, fr.bottom,
+                      xml_escape(f.y_label), plot_convention_name(f.convention), xml_escape(f.convention_note), f.equal_scales ? "true" : "false", fr.left, fr.top, fr.right, fr.bottom,
                       fr.x0, fr.x1, fr.y0, fr.y1);
   meta += "\n";
   for (const PlotLine* l : f.series()) {

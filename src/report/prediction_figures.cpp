@@ -20,6 +20,7 @@ PlotSettings plot_settings(const Prediction& p) {
   s.subtitle = p.ship.title;
   s.length = p.ship.particulars.length_between_perpendiculars;
   s.beam = p.ship.particulars.beam;
+  s.convention = p.options.plot_convention;
   return s;
 }
 

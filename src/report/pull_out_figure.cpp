@@ -24,6 +24,7 @@ Figure pull_out_figure(const std::vector<PullOutSeries>& series, const PlotSetti
   f.subtitle = subtitle_with(settings, "turn + to starboard; a stable ship settles to the same rate from both sides");
   f.x_label = "time after the rudder was returned t − t_release [s]";
   f.y_label = "yaw rate r [deg/s]   (starboard turn +)";
+  state_convention(f, settings);
   f.legend = LegendPlace::TopRight;
   f.x_grid = {0};
   f.y_grid = {0};

@@ -22,6 +22,7 @@ Figure speed_figure(const std::vector<TimeSeries>& series, const PlotSettings& s
   f.group = "speed";
   f.title = "Speed loss: " + what;
   f.subtitle = settings.subtitle;
+  state_convention(f, settings);
   f.x_label = "time after the first rudder order t [s]";
   f.y_label = "total speed U [kn]";
   f.legend = LegendPlace::TopRight;

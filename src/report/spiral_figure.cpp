@@ -25,12 +25,17 @@ Figure spiral_figure(const std::vector<SpiralSeries>& series, const PlotSettings
   f.group = "spiral";
   f.title = lr ? "Spiral: non-dimensional rate of turn L/R against rudder angle"
                : "Spiral: steady yaw rate against rudder angle";
-  f.subtitle = subtitle_with(settings, "rudder + to port, turn + to starboard");
-  f.x_label = "rudder angle δ [deg]   (← starboard | port →)";
+  f.subtitle = subtitle_with(settings, rudder_positive(settings) + ", turn + to starboard");
+  f.x_label = "rudder angle δ [deg]   " + rudder_axis_sides(settings);
+  state_convention(f, settings);
+  const double sign = rudder_sign(settings);
   f.y_label = lr ? "L/R = L·r/U [–]   (starboard turn +)" : "steady yaw rate r [deg/s]   (starboard turn +)";
   // One ship's legend fits in the empty upper-right quadrant; an overlay's long legend
   // would cover the loops of the unstable forms near the origin: below the chart.
-  f.legend = series.size() == 1 ? LegendPlace::TopRight : LegendPlace::Below;
+  // (Starboard-positive, the mirrored curve leaves the upper left empty.)
+  f.legend = series.size() != 1 ? LegendPlace::Below
+             : settings.convention == PlotConvention::StarboardPositive ? LegendPlace::TopLeft
+                                                                         : LegendPlace::TopRight;
   f.x_grid = {0};
   f.y_grid = {0};
   ValueRange xr, yr;
@@ -70,13 +75,15 @@ Figure spiral_figure(const std::vector<SpiralSeries>& series, const PlotSettings
       line.symbol = down ? kOpenDown : kUp;
       line.symbol_scale = down ? 1.5 : 0.75;
       line.symbol_dy = down ? -0.2 : 0.03;  // the glyphs' centroids on the point
-      const std::string dir_name = down ? "rudder stepped down (from port)" : "rudder stepped up (from starboard)";
+      // "down" is in the internal sign (port +): the sweep from port.
+      const std::string dir_name = sign > 0 ? (down ? "rudder stepped down (from port)" : "rudder stepped up (from starboard)")
+                                            : (down ? "rudder stepped up (from port)" : "rudder stepped down (from starboard)");
       const bool first_of_kind =
           std::find(directions.begin(), directions.begin() + static_cast<long>(w), directions[w]) ==
           directions.begin() + static_cast<long>(w);
       if (first_of_kind) line.legend = single ? dir_name : s.name + ": " + dir_name;
       for (std::size_t k : sweeps[w]) {
-        line.x.push_back(deg(s.points[k].rudder));
+        line.x.push_back(sign * deg(s.points[k].rudder));
         line.y.push_back(value(s.points[k]));
       }
       xr.add(line.x);
@@ -85,7 +92,7 @@ Figure spiral_figure(const std::vector<SpiralSeries>& series, const PlotSettings
     }
     for (const auto& p : s.points)
       if (!p.steady) {
-        unsteady.x.push_back(deg(p.rudder));
+        unsteady.x.push_back(sign * deg(p.rudder));
         unsteady.y.push_back(value(p));
       }
   }
@@ -103,7 +110,7 @@ Figure spiral_figure(const std::vector<SpiralSeries>& series, const PlotSettings
     line.legend = s.name;
     for (const ReversePoint& p : s.points) {
       const double y = !lr ? deg(p.mean_yaw_rate) : p.speed > 0 ? settings.length * p.mean_yaw_rate / p.speed : 0.0;
-      line.x.push_back(deg(p.mean_rudder));
+      line.x.push_back(sign * deg(p.mean_rudder));
       line.y.push_back(y);
       if (!p.steady || p.rudder_limited) {
         unsteady.x.push_back(line.x.back());

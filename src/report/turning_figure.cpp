@@ -75,6 +75,7 @@ Figure turning_circle_figure(const std::vector<TurningSeries>& series, const Plo
   const double B = settings.beam.value_or(L / 7);
   Figure f;
   f.name = "turning_circle";
+  state_convention(f, settings);
   f.group = "turning";
   f.title = "Turning circle: track of the ship's origin";
   f.x_label = fmt::format("transfer y₀ [{}]   (← port | starboard →)", lu.name);

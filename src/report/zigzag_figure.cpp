@@ -21,7 +21,8 @@ Figure zigzag_figure(const std::vector<ZigzagSeries>& series, const PlotSettings
   f.name = "zigzag";
   f.group = "zigzag";
   f.title = "Zig-zag: heading ψ and rudder angle δ";
-  f.subtitle = subtitle_with(settings, "heading + to starboard, rudder + to port");
+  f.subtitle = subtitle_with(settings, "heading + to starboard, " + rudder_positive(settings));
+  state_convention(f, settings);
   f.x_label = "time after the first rudder order t [s]";
   f.y_label = "heading ψ (solid), rudder angle δ (dashed) [deg]";
   f.legend = LegendPlace::Below;
@@ -51,7 +52,7 @@ Figure zigzag_figure(const std::vector<ZigzagSeries>& series, const PlotSettings
     // The rudder moves linearly between samples: draw it at the samples themselves.
     for (const Sample& smp : tr.samples()) {
       rud.x.push_back(smp.t);
-      rud.y.push_back(deg(smp.rudder));
+      rud.y.push_back(rudder_sign(settings) * deg(smp.rudder));
     }
     xr.add(psi.x);
     yr.add(psi.y);

@@ -45,6 +45,8 @@ row "rudder beyond the gear" "$exe" predict $m --turning-rudders 50
 row "pull-out at 0" "$exe" predict $m --pull-out 0
 row "reverse spiral step" "$exe" predict $m --reverse-spiral -0.5,0.5,0
 row "tolerance" "$exe" predict $m --rtol 0
+row "history interval" "$exe" predict $m --history-interval often
+row "history interval, classic" "$exe" predict $m --classic --history-interval 2.5
 row "unknown option" "$exe" predict $m --frobnicate
 row "missing file" "$exe" predict /nonexistent.toml
 echo

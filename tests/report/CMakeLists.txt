@@ -7,7 +7,7 @@ target_compile_definitions(shipman_report_tests PRIVATE SHIPMAN_SOURCE_DIR="${PR
 gtest_discover_tests(shipman_report_tests TEST_PREFIX "report." DISCOVERY_TIMEOUT 60)
 
 set(SHIPMAN_REPORT_CLI ${CMAKE_CURRENT_SOURCE_DIR}/cli_plots.sh)
-foreach(mode outputs html driver_missing blocked)
+foreach(mode outputs html print driver_missing blocked convention)
   add_test(NAME report.cli.${mode}
            COMMAND ${SHIPMAN_REPORT_CLI} ${mode} $<TARGET_FILE:shipman_cli> ${PROJECT_SOURCE_DIR}/data/ships/mariner.toml)
   set_tests_properties(report.cli.${mode} PROPERTIES TIMEOUT 180)

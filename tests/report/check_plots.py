@@ -96,6 +96,12 @@ def check_svg(path, png_width, expect):
     series = plot.findall(META + "series")
     if not series:
         fail("%s: no series in the metadata" % path)
+    # Every plot states the signs it is drawn in (docs/plots.md section 1).
+    if plot.get("convention") != CONVENTION:
+        fail("%s: convention %r, expected %r" % (path, plot.get("convention"), CONVENTION))
+    note = plot.get("convention_note", "")
+    if not note.startswith("Signs: ") or CONVENTION_WORDS[CONVENTION] not in note:
+        fail("%s: the convention note %r does not state %r" % (path, note, CONVENTION_WORDS[CONVENTION]))
     for attr in ("x_label", "y_label"):
         if not re.search(r"\[[^\]]+\]", plot.get(attr, "")):
             fail("%s: %s without a unit in brackets: %r" % (path, attr, plot.get(attr)))
@@ -221,13 +227,20 @@ def check_pixels(png, colors):
             fail("%s: colour %s of a series is painted in %d pixels only" % (png, c, n))
 
 
+CONVENTION = "internal"
+CONVENTION_WORDS = {"internal": "rudder δ + to port", "starboard-positive": "rudder δ, heading ψ, yaw rate r and transfer + to starboard"}
+
+
 def main():
+    global CONVENTION
     ap = argparse.ArgumentParser()
     ap.add_argument("dir")
     ap.add_argument("--png-width", type=int, default=1800)
     ap.add_argument("--expect", action="append", default=[])
     ap.add_argument("--pixels", action="append", default=[])
+    ap.add_argument("--convention", default="internal", choices=sorted(CONVENTION_WORDS))
     args = ap.parse_args()
+    CONVENTION = args.convention
     expect = {}
     for e in args.expect:
         name, legends = e.split("=", 1)

@@ -4,6 +4,10 @@
 #   outputs         every plot file is written and valid (check_plots.py)
 #   html            report.html renders in headless Chromium (check_report.py)
 #   driver_missing  no PLplot cairo driver: exit 3, a clear message, the text outputs complete
+#   print           report.html printed by Chromium: A4 pages, no table split, plots
+#                   sized to the page (check_print.py)
+#   convention      --plot-convention starboard-positive: every plot says so, the rudder is
+#                   drawn with its sign reversed, the files keep the internal signs
 #   blocked         a plot's name taken by a directory: exit 3, the message names it, the
 #                   text outputs complete, the previous report.html untouched
 set -u
@@ -34,6 +38,31 @@ outputs)
     --expect "spiral_l_over_r=rudder stepped down (from port)|rudder stepped up (from starboard)" \
     --expect "pull_out=from 20° port rudder|from 20° starboard rudder" \
     --pixels turning_circle_35 --pixels spiral || fail "plot files"
+  grep -qi 'plplot' "$dir/err" && fail "PLplot printed to stderr: $(cat "$dir/err")"
+  ;;
+convention)
+  "$exe" predict "$mariner" -o "$dir/out" --plot-convention starboard-positive --no-imo 2>"$dir/err" \
+    || fail "predict --plot-convention exited $?: $(cat "$dir/err")"
+  python3 "$here/check_plots.py" "$dir/out" --convention starboard-positive \
+    --expect "spiral=rudder stepped up (from port)|rudder stepped down (from starboard)|reverse spiral (autopilot holds r)" \
+    --expect "zigzag_20_20_starboard=heading ψ|rudder angle δ" --pixels spiral || fail "plot files"
+  # The spiral's sweep from port (25 deg port first) now steps up across the whole range;
+  # results.json keeps rudder + to port (the zig-zag's first rudder, to starboard, < 0).
+  python3 - "$dir/out" <<'PY' || fail "signs on the plots"
+import json, re, sys
+d = sys.argv[1]
+def series(name):
+    svg = open("%s/%s.svg" % (d, name), encoding="utf-8").read()
+    return {m.group(1): m.group(0) for m in re.finditer(r'<series legend="([^"]*)"[^>]*/>', svg)}
+def attr(s, a):
+    return float(re.search(a + r'="([^"]*)"', s).group(1))
+s = series("spiral")["rudder stepped up (from port)"]
+assert attr(s, "x_min") < -24.9 and attr(s, "x_max") > 24.9, s
+r = json.load(open(d + "/results.json"))
+hist = r["zigzags"][0]["history"]
+first = next(h for h in hist if abs(h["rudder_deg"]) > 10)
+assert first["rudder_deg"] < 0, first  # starboard rudder, internal sign
+PY
   ;;
 html)
   "$exe" predict "$mariner" -o "$dir/out" -q || fail "predict -o exited $?"
@@ -42,6 +71,10 @@ html)
     --heading "Coefficients and stability" --heading "Turning circles" --heading "Zig-zag maneuvers" \
     --heading "Spiral" --heading "Pull-out tests" --heading "IMO manoeuvrability criteria" \
     --heading "Warnings" || fail "report.html"
+  ;;
+print)
+  "$exe" predict "$mariner" -o "$dir/out" -q || fail "predict -o exited $?"
+  python3 "$here/check_print.py" "$dir/out" --max-pages 14 || fail "report.html printed"
   ;;
 driver_missing)
   mkdir -p "$dir/empty_drivers"

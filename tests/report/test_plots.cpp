@@ -350,3 +350,149 @@ TEST(Plots, FigureSvgIsAStandaloneDocument) {
   EXPECT_NE(svg.find("legend=\"a &lt;run&gt; &amp; more\""), std::string::npos);
   EXPECT_NE(svg.find("<title>Speed loss: test</title>"), std::string::npos);
 }
+
+// --- Figures PLplot cannot draw (issue 11 item 7) --------------------------------------
+
+namespace {
+
+/// A small figure that draws: one line over [0, 10] x [0, 1].
+Figure drawable_figure() {
+  Figure f;
+  f.name = "probe";
+  f.group = "test";
+  f.title = "probe";
+  f.x_label = "x [s]";
+  f.y_label = "y [m]";
+  f.x_min = 0;
+  f.x_max = 10;
+  PlotLine l;
+  l.series = true;
+  l.color = series_color(0);
+  l.x = {0, 5, 10};
+  l.y = {0, 1, 0.5};
+  f.lines.push_back(l);
+  return f;
+}
+
+}  // namespace
+
+TEST(Plots, AFigureThatCannotBeDrawnIsAnOutputErrorWithNothingPrintedOrWritten) {
+  struct Case {
+    std::string what;
+    void (*spoil)(Figure&);
+    std::string message;
+  };
+  const std::vector<Case> cases = {
+      {"non-finite x", [](Figure& f) { f.x_max = NAN; }, "the x axis range 0 .. nan is not finite"},
+      {"infinite y", [](Figure& f) { f.y_min = -INFINITY; }, "the y axis range -inf .. 1 is not finite"},
+      {"empty x", [](Figure& f) { f.x_min = f.x_max = 3; }, "the x axis range 3 .. 3 is empty"},
+      {"reversed y", [](Figure& f) { f.y_min = 2; }, "the y axis range 2 .. 1 is empty"},
+      {"huge x", [](Figure& f) { f.x_max = 1e300; }, "is beyond what can be drawn"},
+      {"narrow y", [](Figure& f) { f.y_min = 1e6; f.y_max = 1e6 * (1 + 1e-14); }, "is too narrow to draw"},
+      {"aspect", [](Figure& f) { f.aspect = 0; }, "aspect ratio 0"},
+      {"no data", [](Figure& f) { f.lines[0].y = {NAN, NAN, NAN}; }, "it has no finite point to draw"},
+  };
+  for (const Case& c : cases) {
+    Figure f = drawable_figure();
+    c.spoil(f);
+    TempDir dir;
+    std::vector<fs::path> written;
+    testing::internal::CaptureStderr();
+    std::string message;
+    try {
+      write_figure(f, dir.path, {PlotFormat::Svg, PlotFormat::Png, PlotFormat::Pdf}, written);
+    } catch (const OutputError& e) {
+      message = e.what();
+    }
+    const std::string printed = testing::internal::GetCapturedStderr();
+    EXPECT_NE(message.find("cannot draw the plot probe"), std::string::npos) << c.what << ": " << message;
+    EXPECT_NE(message.find(c.message), std::string::npos) << c.what << ": " << message;
+    EXPECT_EQ(printed, "") << c.what;
+    EXPECT_TRUE(written.empty()) << c.what;
+    EXPECT_TRUE(fs::is_empty(dir.path)) << c.what;
+  }
+  // The unspoilt figure draws, silently.
+  TempDir dir;
+  std::vector<fs::path> written;
+  testing::internal::CaptureStderr();
+  write_figure(drawable_figure(), dir.path, {PlotFormat::Svg}, written);
+  EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+  EXPECT_EQ(written.size(), 1u);
+}
+
+TEST(Plots, PLplotsOwnErrorsBecomeTheOutputErrorAndDoNotReachStderr) {
+  // A colour outside the palette: PLplot's plcol0 reports it through plabort() and goes
+  // on drawing without it, which used to print "*** PLPLOT ERROR ***" and give a plot
+  // with a curve missing, exit 0.
+  Figure f = drawable_figure();
+  f.lines[0].color = 200;
+  TempDir dir;
+  std::vector<fs::path> written;
+  testing::internal::CaptureStderr();
+  std::string message;
+  try {
+    write_figure(f, dir.path, {PlotFormat::Png}, written);
+  } catch (const OutputError& e) {
+    message = e.what();
+  }
+  EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+  EXPECT_NE(message.find("cannot draw the plot probe"), std::string::npos) << message;
+  EXPECT_NE(message.find("PLplot: plcol0: Invalid color map entry: 200"), std::string::npos) << message;
+  EXPECT_TRUE(written.empty());
+  EXPECT_FALSE(fs::exists(dir.path / "probe.png"));
+  EXPECT_FALSE(has_temporaries(dir.path));
+}
+
+// --- Plot convention (issue 11 item 14) -------------------------------------------------
+
+TEST(Plots, StarboardPositiveReversesTheRudderOnThePlotsAndEveryPlotSaysWhichConvention) {
+  Prediction p = mariner_prediction();
+  const auto internal = prediction_figures(p);
+  p.options.plot_convention = PlotConvention::StarboardPositive;
+  const auto starboard = prediction_figures(p);
+  ASSERT_EQ(internal.size(), starboard.size());
+  for (std::size_t i = 0; i < internal.size(); ++i) {
+    EXPECT_EQ(internal[i].convention, PlotConvention::Internal) << internal[i].name;
+    EXPECT_NE(internal[i].convention_note.find("rudder δ + to port"), std::string::npos) << internal[i].name;
+    EXPECT_EQ(starboard[i].convention, PlotConvention::StarboardPositive) << starboard[i].name;
+    EXPECT_NE(starboard[i].convention_note.find("rudder δ, heading ψ, yaw rate r and transfer + to starboard"),
+              std::string::npos)
+        << starboard[i].name;
+  }
+  // Zig-zag: heading as it was, rudder reversed; the first order (to starboard, < 0
+  // inside) is drawn positive.
+  const Figure& zi = find_figure(internal, "zigzag_20_20_starboard");
+  const Figure& zs = find_figure(starboard, "zigzag_20_20_starboard");
+  auto by_legend = [](const Figure& f, const std::string& legend) -> const PlotLine& {
+    for (const PlotLine& l : f.lines)
+      if (l.legend == legend) return l;
+    throw std::runtime_error("no line " + legend);
+  };
+  const PlotLine& ri = by_legend(zi, "rudder angle δ");
+  const PlotLine& rs = by_legend(zs, "rudder angle δ");
+  ASSERT_EQ(ri.y.size(), rs.y.size());
+  for (std::size_t k = 0; k < ri.y.size(); ++k) EXPECT_EQ(rs.y[k], -ri.y[k]);
+  EXPECT_EQ(by_legend(zs, "heading ψ").y, by_legend(zi, "heading ψ").y);
+  EXPECT_GT(rs.y[ri.y.size() / 20], 10.0);  // early on: 20 deg starboard, drawn +20
+  EXPECT_NE(zs.subtitle.find("rudder + to starboard"), std::string::npos) << zs.subtitle;
+  // Spiral: every rudder abscissa mirrored, the axis sides swapped, yaw rates unchanged.
+  const Figure& si = find_figure(internal, "spiral");
+  const Figure& ss = find_figure(starboard, "spiral");
+  ASSERT_EQ(si.lines.size(), ss.lines.size());
+  for (std::size_t l = 0; l < si.lines.size(); ++l) {
+    ASSERT_EQ(si.lines[l].x.size(), ss.lines[l].x.size());
+    for (std::size_t k = 0; k < si.lines[l].x.size(); ++k) {
+      EXPECT_EQ(ss.lines[l].x[k], -si.lines[l].x[k]);
+      EXPECT_EQ(ss.lines[l].y[k], si.lines[l].y[k]);
+    }
+  }
+  EXPECT_NE(ss.x_label.find("(← port | starboard →)"), std::string::npos) << ss.x_label;
+  EXPECT_NE(si.x_label.find("(← starboard | port →)"), std::string::npos) << si.x_label;
+  // The SVG carries the convention and its note.
+  const std::string svg = figure_svg(ss);
+  EXPECT_NE(svg.find("convention=\"starboard-positive\""), std::string::npos);
+  EXPECT_NE(svg.find("convention_note=\"Signs: rudder δ, heading ψ, yaw rate r and transfer + to starboard"),
+            std::string::npos);
+  EXPECT_NE(figure_svg(si).find("convention=\"internal\" convention_note=\"Signs: rudder δ + to port"),
+            std::string::npos);
+}

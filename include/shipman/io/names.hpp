@@ -67,6 +67,11 @@ struct EnumNames<PrintedDistances> {
       {{PrintedDistances::Rounded, "rounded"}, {PrintedDistances::Truncated, "truncated"}}};
 };
 template <>
+struct EnumNames<PlotConvention> {
+  static constexpr std::array<EnumName<PlotConvention>, 2> table{
+      {{PlotConvention::Internal, "internal"}, {PlotConvention::StarboardPositive, "starboard-positive"}}};
+};
+template <>
 struct EnumNames<EventLocation> {
   static constexpr std::array<EnumName<EventLocation>, 2> table{
       {{EventLocation::Interpolated, "interpolated"}, {EventLocation::FirstSample, "first_step_reached"}}};

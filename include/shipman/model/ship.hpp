@@ -87,6 +87,12 @@ struct DisplayUnits {
   friend constexpr bool operator==(DisplayUnits, DisplayUnits) = default;
 };
 
+/// How the plots present the signs of angles (docs/plots.md). Inside shipman, and in
+/// every number written, the signs are docs/conventions.md's whatever this says.
+enum class PlotConvention {
+  Internal,           ///< rudder + to port; heading, yaw rate and transfer + to starboard
+  StarboardPositive,  ///< rudder + to starboard too (its sign reversed on the plots)
+};
 /// One unit things are shown in: how much SI one of it is, and its names.
 struct DisplayUnit {
   double si = 1;               ///< SI per displayed unit (0.3048 m for ft)

@@ -50,6 +50,9 @@ std::vector<InputProblem> validate(const PredictionOptions& options);
 std::string classic_step_problem(double seconds);  ///< 1e-6 to 100 s
 std::string tolerance_problem(double tolerance);   ///< 1e-14 to 1e-2
 std::string max_step_problem(double seconds);      ///< 1e-6 to 1e4 s
+/// A history interval (HistoryOptions): 0, or 1e-3 to 1e5 s; with the classic integrator
+/// of `integrator` a whole number of its steps.
+std::string history_interval_problem(double seconds, const IntegratorOptions& integrator);
 
 /// A reverse-spiral sweep FROM, TO, STEP [deg/s]: "" when it can be run (STEP > 0, at
 /// most kMaxSweepRates rates), else why not.

@@ -55,6 +55,9 @@ struct PlotText {
   bool vertical = false; ///< written upwards (rotated 90 deg counter-clockwise)
 };
 
+/// "internal" or "starboard-positive" (the CLI's --plot-convention values).
+const char* plot_convention_name(PlotConvention convention);
+
 /// Where the legend goes.
 enum class LegendPlace { TopRight, TopLeft, BottomRight, BottomLeft, Below };
 
@@ -72,6 +75,8 @@ struct Figure {
   std::vector<PlotLine> lines;
   std::vector<PlotText> texts;
   LegendPlace legend = LegendPlace::TopRight;
+  PlotConvention convention = PlotConvention::Internal;  ///< the signs the curves are drawn in
+  std::string convention_note;  ///< the signs in words, written at the foot of the page ("" = none)
 
   /// The data series (lines with `series` set), in drawing order.
   std::vector<const PlotLine*> series() const;
@@ -86,6 +91,7 @@ struct PlotSettings {
   double outline_interval = 0;    ///< [s] between ship outlines on a track; 0: chosen so
                                   ///< that about 10 outlines show
   int png_width = 1800;           ///< PNG size [px]; its height is width * Figure::aspect
+  PlotConvention convention = PlotConvention::Internal;  ///< signs of the rudder on the plots
 };
 
 }  // namespace shipman
