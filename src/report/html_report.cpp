@@ -288,7 +288,11 @@ std::string html_report(const Prediction& p, const std::vector<HtmlPlot>& plots)
                                       p.options.integrator.classic_step)
                         : fmt::format("Integration: adaptive Dormand–Prince 5(4), tolerance {:.0e}.",
                                       p.options.integrator.rel_tol)) +
-            " Rudder angles + to port; heading, yaw rate and transfer + to starboard.</p>");
+            " Rudder angles + to port; heading, yaw rate and transfer + to starboard." +
+            (p.options.plot_convention == PlotConvention::StarboardPositive
+                 ? " The plots show the rudder + to starboard (plot convention starboard-positive)."
+                 : "") +
+            "</p>");
   page.line("</header>");
   page.line("<nav><h2 id=\"contents\">Contents</h2><ol>");
   for (const auto& [id, name] : contents) page.line("<li><a href=\"#" + id + "\">" + esc(name) + "</a></li>");

@@ -58,6 +58,8 @@ def attr(s, a):
     return float(re.search(a + r'="([^"]*)"', s).group(1))
 s = series("spiral")["rudder stepped up (from port)"]
 assert attr(s, "x_min") < -24.9 and attr(s, "x_max") > 24.9, s
+page = open(d + "/report.html", encoding="utf-8").read()
+assert "The plots show the rudder + to starboard (plot convention starboard-positive)." in page
 r = json.load(open(d + "/results.json"))
 hist = r["zigzags"][0]["history"]
 first = next(h for h in hist if abs(h["rudder_deg"]) > 10)
