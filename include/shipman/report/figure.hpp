@@ -62,6 +62,9 @@ struct PlotText {
   bool vertical = false; ///< written upwards (rotated 90 deg counter-clockwise)
 };
 
+/// "internal" or "starboard-positive" (the CLI's --plot-convention values).
+const char* plot_convention_name(PlotConvention convention);
+
 /// Where the legend goes. `Right`: outside the axes, to their right (the axes narrow to
 /// make room), for legends too long to sit on the data.
 enum class LegendPlace { TopRight, TopLeft, BottomRight, BottomLeft, Below, Right };
@@ -88,6 +91,8 @@ struct Figure {
   std::vector<PlotText> texts;
   LegendPlace legend = LegendPlace::TopRight;
   std::optional<ColorBar> color_bar;  ///< drawn right of the axes (and of a `Right` legend)
+  PlotConvention convention = PlotConvention::Internal;  ///< the signs the curves are drawn in
+  std::string convention_note;  ///< the signs in words, written at the foot of the page ("" = none)
 
   /// The data series (lines with `series` set), in drawing order.
   std::vector<const PlotLine*> series() const;
@@ -105,6 +110,7 @@ struct PlotSettings {
   /// Palette index of each series of an overlay, in the order given; series beyond the
   /// list (or all, when it is empty) take series_color(i).
   std::vector<int> series_colors;
+  PlotConvention convention = PlotConvention::Internal;  ///< signs of the rudder on the plots
 };
 
 /// The colour of series i under `settings` (settings.series_colors, else series_color(i)).
