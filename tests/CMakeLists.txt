@@ -63,6 +63,16 @@ shipman_cli_test(bad_spiral_dsm_count 1 "--spiral-dsm: expected 4 angles DSM1..D
 shipman_cli_test(bad_turning_rudder 1 "--turning-rudders: rudder angle 50 deg exceeds steering.max_angle \\(40 deg\\)" ${SHIPMAN_EXE} predict ${MARINER} --turning-rudders 50)
 shipman_cli_test(bad_unknown_option 2 "The following argument was not expected: --frobnicate" ${SHIPMAN_EXE} predict ${MARINER} --frobnicate)
 shipman_cli_test(bad_zigzag_option 1 "--zigzag: expected RUDDER/HEADING" ${SHIPMAN_EXE} predict ${MARINER} --zigzag 20x20)
+# Every number is checked where it is read (issue 11 item 3): never exit 70, never a run.
+shipman_cli_test(bad_nan_option 2 "--pull-out: expected a finite number, found nan" ${SHIPMAN_EXE} predict ${MARINER} --pull-out nan --no-pull-out)
+shipman_cli_test(bad_huge_option 2 "--turning-circle: expected a finite number, found 1e400" ${SHIPMAN_EXE} predict ${MARINER} --turning-circle 1e400)
+shipman_cli_test(bad_spiral_step_time_nan 2 "--spiral-max-step-time: expected a finite number, found nan" ${SHIPMAN_EXE} predict ${MARINER} --spiral-max-step-time nan)
+shipman_cli_test(bad_zigzag_heading_inf 1 "--zigzag: HEADING: expected a heading change above 0 and below 180 deg, found inf" ${SHIPMAN_EXE} predict ${MARINER} --zigzag 20/inf)
+shipman_cli_test(bad_zigzag_empty_field 1 "--zigzag: expected RUDDER/HEADING.*\\(empty field\\)" ${SHIPMAN_EXE} predict ${MARINER} --zigzag 20/20/port/)
+shipman_cli_test(bad_memory_limit_env 1 "SHIPMAN_MEMORY_LIMIT_GB: expected a number of gigabytes" ${CMAKE_COMMAND} -E env SHIPMAN_MEMORY_LIMIT_GB=nan ${SHIPMAN_EXE} predict ${MARINER})
+# Work and memory bounds (issue 11 item 4): refused before anything runs, saying how much.
+shipman_cli_test(bad_work_tiny_step 1 "--step: the histories could take up to 113.2 GB of memory" ${SHIPMAN_EXE} predict ${MARINER} --classic --step 0.001)
+shipman_cli_test(bad_work_long_zigzag 1 "--zigzag: the histories could take up to .* GB of memory .*a zig-zag of up to 1e\\+07 s" ${SHIPMAN_EXE} predict ${MARINER} --zigzag 20/20/port/1e7)
 
 # Bad input: one clear message naming file, line and key; nothing is written.
 foreach(case_regex
@@ -118,7 +128,10 @@ foreach(case_regex
     "unknown_section|unknown_section.toml:9: monte_carlo.parameters: unknown key \\(did you mean \"parameter\"\\?\\)"
     "bad_value|bad_value.toml:8: steering.rate: must be positive, found \"-2 deg/s\" \\(in case \"slow gear\"\\)"
     "index_past_end|index_past_end.toml:8: maneuvers.zigzag\\[5\\].rudder_deg: index 5 is past the end of zigzag \\(2 elements\\)"
-    "pattern_matches_nothing|pattern_matches_nothing.toml:10: monte_carlo.parameter\\[0\\].keys: the pattern \"coefficients.QQ\\*\" matches no numeric key")
+    "pattern_matches_nothing|pattern_matches_nothing.toml:10: monte_carlo.parameter\\[0\\].keys: the pattern \"coefficients.QQ\\*\" matches no numeric key"
+    "huge_integer|huge_integer.toml:8: propeller.count: expected a whole number from 1 to 16, found 9.22"
+    "huge_index|huge_index.toml:8: .*the index \\[99999999999999999999\\] is too large"
+    "denormal_grid|resistance.speed: the EHP table \\(7 to 15 kn\\) must include the approach speed 1e-320 kn")
   string(REPLACE "|" ";" parts "${case_regex}")
   list(GET parts 0 case)
   list(GET parts 1 regex)

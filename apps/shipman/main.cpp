@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -58,6 +59,16 @@ struct PredictArgs {
   bool quiet = false;
 };
 
+/// The whole of `text` as a number (strtod: "1e-320" is a number, "1e400" is inf, left to
+/// the finite checks); nothing when it is not a number.
+std::optional<double> parse_number(const std::string& text) {
+  if (text.empty() || std::isspace(static_cast<unsigned char>(text.front()))) return std::nullopt;
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() + text.size()) return std::nullopt;
+  return v;
+}
+
 /// "20/20", "20/20/port", "10/10/starboard/600": rudder/heading[/first side[/duration s]].
 /// The form only: the values are checked by validate() with the other maneuvers.
 ZigzagSpec parse_zigzag(const std::string& text) {
@@ -72,30 +83,24 @@ ZigzagSpec parse_zigzag(const std::string& text) {
   };
   if (parts.size() < 2 || parts.size() > 4) throw bad("wrong number of fields");
   ZigzagSpec z;
-  try {
-    for (const auto& part : parts)
-      if (part.empty()) throw bad("empty field");
-    std::size_t used = 0;
-    const double rudder = std::stod(parts[0], &used);
-    if (used != parts[0].size()) throw bad("rudder is not a number");
-    const double heading = std::stod(parts[1], &used);
-    if (used != parts[1].size()) throw bad("heading is not a number");
-    z.rudder = units::rad(rudder);
-    z.heading = units::rad(heading);
-    z.duration = 550;
-    if (parts.size() >= 3) {
-      if (parts[2] == "port") z.first_side = 1;
-      else if (parts[2] == "starboard") z.first_side = -1;
-      else throw bad("first side must be port or starboard");
-    }
-    if (parts.size() == 4) {
-      z.duration = std::stod(parts[3], &used);
-      if (used != parts[3].size()) throw bad("duration is not a number");
-    }
-  } catch (const std::invalid_argument&) {
-    throw bad("not a number");
-  } catch (const std::out_of_range&) {
-    throw bad("number out of range");
+  for (const auto& part : parts)
+    if (part.empty()) throw bad("empty field");
+  const auto rudder = parse_number(parts[0]);
+  if (!rudder) throw bad("rudder is not a number");
+  const auto heading = parse_number(parts[1]);
+  if (!heading) throw bad("heading is not a number");
+  z.rudder = units::rad(*rudder);
+  z.heading = units::rad(*heading);
+  z.duration = 550;
+  if (parts.size() >= 3) {
+    if (parts[2] == "port") z.first_side = 1;
+    else if (parts[2] == "starboard") z.first_side = -1;
+    else throw bad("first side must be port or starboard");
+  }
+  if (parts.size() == 4) {
+    const auto duration = parse_number(parts[3]);
+    if (!duration) throw bad("duration is not a number");
+    z.duration = *duration;
   }
   return z;
 }
@@ -292,15 +297,9 @@ int run_check(const std::string& path) {
 static CLI::Validator bounds_validator(std::string (*problem)(double), std::string description) {
   return CLI::Validator(
       [problem](std::string& text) -> std::string {
-        double v = 0;
-        try {
-          std::size_t used = 0;
-          v = std::stod(text, &used);
-          if (used != text.size()) throw std::invalid_argument(text);
-        } catch (const std::exception&) {
-          return "expected a number, found \"" + text + "\"";
-        }
-        if (const std::string why = problem(v); !why.empty()) return why.substr(0, why.rfind(", found ")) + ", found " + text;
+        const auto v = parse_number(text);
+        if (!v) return "expected a number, found \"" + text + "\"";
+        if (const std::string why = problem(*v); !why.empty()) return why.substr(0, why.rfind(", found ")) + ", found " + text;
         return {};
       },
       std::move(description));
@@ -309,16 +308,9 @@ static CLI::Validator bounds_validator(std::string (*problem)(double), std::stri
 /// read, before any default or --no-... flag could hide them.
 static const CLI::Validator kFinite(
     [](std::string& text) -> std::string {
-      try {
-        std::size_t used = 0;
-        const double v = std::stod(text, &used);
-        if (used != text.size()) return "expected a number, found \"" + text + "\"";
-        if (!std::isfinite(v)) return "expected a finite number, found " + text;
-      } catch (const std::out_of_range&) {
-        return "expected a finite number, found " + text + " (out of range)";
-      } catch (const std::exception&) {
-        return "expected a number, found \"" + text + "\"";
-      }
+      const auto v = parse_number(text);
+      if (!v) return "expected a number, found \"" + text + "\"";
+      if (!std::isfinite(*v)) return "expected a finite number, found " + text;
       return {};
     },
     "FINITE");

@@ -150,9 +150,10 @@ void read_propeller(Reader& r) {
   Section s = section(r.d, r.top, r.root, "propeller", false);
   Particulars& pp = r.out.ship.particulars;
   if (auto c = s.number("count", false, "a whole number >= 1")) {
-    if (*c < 1 || std::floor(*c) != *c)
-      r.d.add(s.key_line("count"), s.key("count"), fmt::format("expected a whole number >= 1, found {}", *c));
-    pp.propeller_count = static_cast<int>(*c);
+    if (*c < 1 || *c > 16 || std::floor(*c) != *c)
+      r.d.add(s.key_line("count"), s.key("count"), fmt::format("expected a whole number from 1 to 16, found {}", *c));
+    else
+      pp.propeller_count = static_cast<int>(*c);
   }
   pp.propeller_diameter = s.quantity("diameter", Dimension::Length, false);
   pp.pitch_ratio = s.number("pitch_ratio", false);

@@ -34,11 +34,11 @@ std::optional<double> get_number(Problems& P, const toml::table& t, const std::s
   Section s(P, &t, prefix, table_line);
   const toml::node* n = s.node(key, required, "a number");
   if (!n) return std::nullopt;
-  if (!n->is_number() || !std::isfinite(n->value<double>().value_or(NAN))) {
+  if (!n->is_number() || !std::isfinite(toml_text::number_of(*n).value_or(NAN))) {
     P.add(line_of(*n), s.key(key), fmt::format("expected a finite number, found {}", type_name(*n)));
     return std::nullopt;
   }
-  return n->value<double>();
+  return toml_text::number_of(*n);
 }
 
 Section::Section(Problems& d, const toml::table* table, std::string name, int line)
@@ -67,7 +67,7 @@ std::optional<double> Section::number(std::string_view k, bool required, std::st
     d_.add(line_of(*n), key(k), fmt::format("expected {}, found {}", expected, type_name(*n)));
     return std::nullopt;
   }
-  const double v = n->value<double>().value();
+  const double v = *toml_text::number_of(*n);
   if (!std::isfinite(v)) {
     d_.add(line_of(*n), key(k), fmt::format("expected a finite number, found {}", v));
     return std::nullopt;
@@ -162,7 +162,7 @@ std::optional<std::vector<double>> Section::numbers(std::string_view k, bool req
   bool good = true;
   for (std::size_t i = 0; i < a->size(); ++i) {
     const toml::node& e = *a->get(i);
-    const auto v = e.value<double>();
+    const auto v = toml_text::number_of(e);
     if (!e.is_number() || !v || !std::isfinite(*v)) {
       d_.add(line_of(e), fmt::format("{}[{}]", key(k), i),
                fmt::format("expected a finite number, found {}", type_name(e)));

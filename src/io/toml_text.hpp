@@ -3,6 +3,7 @@
 // library. Every message names what was found: `type_name` says it in words, `line_of`
 // where, `suggestion` which known key was probably meant.
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <toml++/toml.h>
@@ -18,6 +19,14 @@ std::string suggestion(std::string_view key, const std::vector<std::string>& kno
 
 /// "the string \"x\"", "the integer 3", "an array", ...
 std::string type_name(const toml::node& n);
+
+/// A number node's value as a double, integers of any size included (toml++'s
+/// value<double>() gives nothing for an integer beyond 2^53); nothing for another type.
+inline std::optional<double> number_of(const toml::node& n) {
+  if (const auto* i = n.as_integer()) return static_cast<double>(i->get());
+  if (const auto* f = n.as_floating_point()) return f->get();
+  return std::nullopt;
+}
 
 /// The line a node starts on.
 int line_of(const toml::node& n);

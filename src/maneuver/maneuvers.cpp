@@ -73,7 +73,7 @@ std::string spiral_spec_problem(const SpiralSpec& spec) {
     if (!(to < from)) return fmt::format("DSM{} must be below DSM{}", i + 2, i + 1);
     if (!(step > 0)) return fmt::format("DSMD{} must be positive", i + 1);
     const double steps = (from - to) / step;
-    if (std::abs(steps - std::round(steps)) > 1e-9)
+    if (!std::isfinite(steps) || std::round(steps) < 1 || std::abs(steps - std::round(steps)) > 1e-9)
       return fmt::format("DSMD{} = {:g} deg does not divide the segment from DSM{} = {:g} deg to DSM{} = "
                          "{:g} deg into whole steps",
                          i + 1, units::deg(step), i + 1, units::deg(from), i + 2, units::deg(to));

@@ -95,7 +95,7 @@ void read_parameter(Problems& P, const toml::table& t, const std::string& prefix
       // A value that is 0 in the base file has no spread in percent: left out.
       std::string unused;
       const toml::node* b = get_path(base_table, *parse_path(leaf, unused));
-      if ((sd_percent || hwp) && !mean && b && b->is_number() && *b->value<double>() == 0) continue;
+      if ((sd_percent || hwp) && !mean && b && b->is_number() && *toml_text::number_of(*b) == 0) continue;
       keys.emplace_back(leaf, line);
       ++matched;
     }
@@ -122,7 +122,7 @@ void read_parameter(Problems& P, const toml::table& t, const std::string& prefix
     std::optional<double> base_value;
     std::string base_unit;
     if (const toml::node* b = get_path(base_table, s.path)) {
-      if (b->is_number()) base_value = b->value<double>();
+      if (b->is_number()) base_value = toml_text::number_of(*b);
       else if (b->is_string()) {
         if (auto q = split_quantity(*b->value<std::string>())) {
           base_value = q->first;
@@ -181,7 +181,7 @@ bool read_monte_carlo(Problems& P, const toml::table& root, const toml::table& b
       const int mline = line_of(*mt);
       check_keys(P, *mt, "monte_carlo", {"count", "seed", "parameter"});
       if (const toml::node* cn = mt->get("count")) {
-        const auto v = cn->value<double>();
+        const auto v = toml_text::number_of(*cn);
         if (!cn->is_number() || !v || *v < 1 || std::floor(*v) != *v || *v > 1e6)
           P.add(line_of(*cn), "monte_carlo.count",
                 fmt::format("expected a positive whole number of samples (1 to 1000000), found {}", type_name(*cn)));

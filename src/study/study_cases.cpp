@@ -19,10 +19,10 @@ Override make_override(const std::string& key, Path path, const toml::node& valu
   value.visit([&](const auto& v) { o.holder.insert_or_assign("v", v); });
   o.line = line;
   o.input.key = key;
-  if (value.is_floating_point()) o.input.text = number_text(*value.value<double>());
+  if (value.is_floating_point()) o.input.text = number_text(*toml_text::number_of(value));
   else if (value.is_integer()) o.input.text = fmt::format("{}", *value.value<int64_t>());
   else o.input.text = value_text(value);
-  if (value.is_number()) o.input.value = value.value<double>();
+  if (value.is_number()) o.input.value = toml_text::number_of(value);
   if (value.is_string())
     if (auto q = split_quantity(*value.value<std::string>()); q && dimension_of(q->second)) {
       o.input.value = q->first;

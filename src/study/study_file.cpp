@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <fmt/format.h>
 #include <fstream>
 #include <set>
@@ -174,7 +175,7 @@ std::vector<GridAxis> read_grid(Problems& P, const toml::table& root, const toml
           if (const toml::node* b = get_path(base_table, *path); b && b->is_string())
             if (auto q = split_quantity(*b->value<std::string>())) value_unit = q->second;
         auto add_number = [&](double v, int line) {
-          const double rounded = std::stod(fmt::format("{:.12g}", v));
+          const double rounded = std::strtod(fmt::format("{:.12g}", v).c_str(), nullptr);  // no throw below DBL_MIN
           if (value_unit.empty()) ax.values.push_back(make_override(ax.key, *path, toml::value<double>(rounded), line));
           else ax.values.push_back(make_override(ax.key, *path, toml::value<std::string>(fmt::format("{} {}", rounded, value_unit)), line));
         };
@@ -191,7 +192,7 @@ std::vector<GridAxis> read_grid(Problems& P, const toml::table& root, const toml
           } else {
             for (std::size_t k = 0; k < va->size(); ++k) {
               const toml::node& e = *va->get(k);
-              if (e.is_number() && !value_unit.empty()) add_number(*e.value<double>(), line_of(e));
+              if (e.is_number() && !value_unit.empty()) add_number(*toml_text::number_of(e), line_of(e));
               else ax.values.push_back(make_override(ax.key, *path, e, line_of(e)));
             }
           }

@@ -40,7 +40,7 @@ std::string apply_option(PredictionOptions& o, bool& interpolation_set, const st
       const std::string why = problem(NAN);
       return why.substr(0, why.rfind(", found ")) + ", found " + type_name(v);
     }
-    const double x = *v.value<double>();
+    const double x = *toml_text::number_of(v);
     if (std::string why = problem(x); !why.empty()) return why;
     target = x;
     return "";

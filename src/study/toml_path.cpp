@@ -25,6 +25,10 @@ std::optional<Path> parse_path(std::string_view key, std::string& why) {
         why = fmt::format("\"{}\" is not a key: the index [{}] is not a whole number", key, digits);
         return std::nullopt;
       }
+      if (digits.size() > 9) {  // std::stoul would overflow; no array is that long
+        why = fmt::format("\"{}\" is not a key: the index [{}] is too large", key, digits);
+        return std::nullopt;
+      }
       s.index = std::stoul(digits);
       part = part.substr(0, br);
     }

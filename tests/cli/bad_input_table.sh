@@ -45,6 +45,12 @@ row "rudder beyond the gear" "$exe" predict $m --turning-rudders 50
 row "pull-out at 0" "$exe" predict $m --pull-out 0
 row "reverse spiral step" "$exe" predict $m --reverse-spiral -0.5,0.5,0
 row "tolerance" "$exe" predict $m --rtol 0
+row "not a finite number" "$exe" predict $m --pull-out nan
+row "beyond a double" "$exe" predict $m --turning-circle 1e400
+row "zig-zag heading" "$exe" predict $m --zigzag 20/inf
+row "zig-zag empty field" "$exe" predict $m --zigzag 20/20/port/
+row "too much memory (step)" "$exe" predict $m --classic --step 0.001
+row "too much memory (duration)" "$exe" predict $m --zigzag 20/20/port/1e7
 row "unknown option" "$exe" predict $m --frobnicate
 row "missing file" "$exe" predict /nonexistent.toml
 echo

@@ -13,6 +13,8 @@
 #include "shipman/io/ship_file.hpp"
 #include "shipman/model/validate.hpp"
 #include "shipman/prediction.hpp"
+#include "shipman/work_estimate.hpp"
+#include <cmath>
 
 using namespace shipman;
 
@@ -120,4 +122,80 @@ TEST(Validate, EnumNamesReadBothWays) {
   EXPECT_EQ(name_of(EventLocation::FirstSample), "first_step_reached");
   EXPECT_EQ(parse_name<SteeringModel>("servo"), SteeringModel::Servo);
   EXPECT_FALSE(parse_name<SpeedScaling>("forward-speed"));
+}
+
+// Item 3 of issue 11: every number is finite and in range wherever it comes from; an
+// embedder calling validate() gets the same checks as the file readers and the CLI.
+TEST(Validate, NonFiniteManeuverValuesAreRefused) {
+  const ShipData ship = mariner();
+  PredictionSpec spec;
+  spec.turning_circle_rudders = {NAN};
+  spec.pull_out_rudders = {INFINITY};
+  spec.zigzags.push_back({units::rad(20.0), INFINITY, -1, 550});
+  spec.zigzags.push_back({units::rad(20.0), units::rad(20.0), -1, INFINITY});
+  spec.turning_time_limit = INFINITY;
+  const auto problems = validate(spec, ship);
+  EXPECT_TRUE(has_key(problems, "maneuvers.turning_circle_rudder_deg[0]"));
+  EXPECT_TRUE(has_key(problems, "maneuvers.pull_out_rudder_deg[0]"));
+  EXPECT_TRUE(has_key(problems, "maneuvers.zigzag[0].heading_deg"));
+  EXPECT_TRUE(has_key(problems, "maneuvers.zigzag[1].duration_s"));
+  EXPECT_TRUE(has_key(problems, "maneuvers.turning_time_limit_s"));
+}
+
+TEST(Validate, ZigzagHeadingBelowHalfATurn) {
+  PredictionSpec spec;
+  spec.zigzags.push_back({units::rad(20.0), units::rad(180.0), -1, 550});
+  EXPECT_TRUE(has_key(validate(spec, mariner()), "maneuvers.zigzag[0].heading_deg"));
+  spec.zigzags[0].heading = units::rad(179.0);
+  EXPECT_FALSE(has_key(validate(spec, mariner()), "maneuvers.zigzag[0].heading_deg"));
+}
+
+TEST(Validate, SpiralStepCountsCannotOverflow) {
+  PredictionSpec spec;
+  SpiralSpec s;
+  s.dsm = {units::rad(25.0), units::rad(10.0), units::rad(-10.0), units::rad(-25.0)};
+  s.dsmd = {units::rad(5.0), 1e-322, units::rad(5.0)};  // 20 deg in steps of 1e-322 rad: inf steps
+  spec.spiral = s;
+  EXPECT_TRUE(has_key(validate(spec, mariner()), "maneuvers.spiral.dsmd_deg"));
+  spec.spiral->dsmd[1] = units::rad(1e19);  // larger than the segment: no whole step
+  EXPECT_TRUE(has_key(validate(spec, mariner()), "maneuvers.spiral.dsmd_deg"));
+  spec.spiral->dsmd[1] = units::rad(1.0);
+  EXPECT_FALSE(has_key(validate(spec, mariner()), "maneuvers.spiral.dsmd_deg"));
+}
+
+TEST(Validate, YawRateSweepWithoutOverflow) {
+  EXPECT_NE(yaw_rate_sweep_problem(-0.6, 0.6, 1e-320), "");  // 1e320 rates: refused, not cast
+  EXPECT_NE(yaw_rate_sweep_problem(-0.6, 0.6, INFINITY), "");
+  EXPECT_NE(yaw_rate_sweep_problem(-1e300, 0.6, 0.05), "");
+  EXPECT_EQ(yaw_rate_sweep_problem(-0.6, 0.6, 0.05), "");
+}
+
+// Item 4: the work and memory of a prediction, bounded before it runs.
+TEST(WorkEstimate, GrowsWithTheStepAndTheDurations) {
+  const PredictionSpec spec = standard_1965_spec();
+  PredictionOptions classic = classic_1965_options();
+  const WorkEstimate at_1s = estimate_work(spec, classic);
+  classic.integrator.classic_step = 0.1;
+  const WorkEstimate at_01s = estimate_work(spec, classic);
+  EXPECT_GT(at_1s.samples, 0);
+  EXPECT_NEAR(at_01s.samples / at_1s.samples, 10, 0.5);
+  EXPECT_DOUBLE_EQ(at_01s.simulated_time, at_1s.simulated_time);
+  EXPECT_GT(at_01s.output_bytes, at_1s.output_bytes);
+  EXPECT_EQ(work_problem(at_1s, 8e9), "");
+}
+
+TEST(WorkEstimate, RefusesWhatCannotFitAndSaysWhy) {
+  PredictionSpec spec;
+  spec.zigzags.push_back({units::rad(20.0), units::rad(20.0), -1, 1e7});
+  const WorkEstimate w = estimate_work(spec, PredictionOptions{});
+  EXPECT_EQ(w.dominant_key, "maneuvers.zigzag[0].duration_s");
+  const std::string why = work_problem(w, 1e9);
+  EXPECT_NE(why.find("GB of memory"), std::string::npos) << why;
+  EXPECT_NE(why.find("zig-zag of up to 1e+07 s"), std::string::npos) << why;
+  const std::string m = predict_error(mariner(), spec);
+  EXPECT_NE(m.find("maneuvers.zigzag[0].duration_s: the histories could take up to"), std::string::npos) << m;
+  // A million pull-outs.
+  PredictionSpec many;
+  many.pull_out_rudders.assign(1000000, units::rad(20.0));
+  EXPECT_NE(work_problem(estimate_work(many, PredictionOptions{}), PredictionOptions{}.memory_limit_bytes), "");
 }
