@@ -120,6 +120,9 @@ gtest_discover_tests(shipman_study_tests DISCOVERY_TIMEOUT 60)
 shipman_cli_test(study_help 0 "--shard" ${SHIPMAN_EXE} study --help)
 shipman_cli_test(merge_help 0 "same study" ${SHIPMAN_EXE} merge --help)
 shipman_cli_test(study_list 0 "OK: .*3 cases \\(cases\\)" ${SHIPMAN_EXE} study ${PROJECT_SOURCE_DIR}/examples/power_plant/study.toml -o unused --list)
+shipman_cli_test(study_memory_bound 1 "--jobs: the cases running at once could take up to .* above the limit of 1 MB"
+                 ${CMAKE_COMMAND} -E env SHIPMAN_MEMORY_LIMIT_GB=0.001 ${SHIPMAN_EXE} study
+                 ${PROJECT_SOURCE_DIR}/examples/power_plant/study.toml -o ${CMAKE_CURRENT_BINARY_DIR}/study_memory_bound)
 foreach(case_regex
     "unknown_key|unknown_key.toml:8: coefficients.NRDTO: unknown key \\(did you mean \"NRDOT\"\\?\\) \\(in case \"heavier\"\\)"
     "empty_grid|empty_grid.toml:8: grid\\[0\\].values: empty grid"

@@ -333,6 +333,8 @@ int main(int argc, char** argv) {
       "results.json (docs/results.md), CSV time histories, the plots as SVG, PNG and PDF, and\n"
       "report.html: all of it on one page, plots inlined (docs/plots.md). The maneuvers come\n"
       "from the ship file's [maneuvers] section (or the 1965 standard set); options below replace them.\n"
+      "A run whose histories could take more than SHIPMAN_MEMORY_LIMIT_GB (default 8) is refused\n"
+      "before it starts, one whose outputs could not fit on the disk too (docs/cli.md).\n"
       "Exit codes: 0 ok, 1 bad input, 2 bad usage, 3 cannot write output, 4 a maneuver failed.");
   predict_cmd->add_option("ship", a.ship_file, "Ship file (TOML, docs/ship-file.md)")->required()->check(CLI::ExistingFile);
   predict_cmd->add_option("-o,--output", a.output_dir,

@@ -167,7 +167,8 @@ StudyCommands::StudyCommands(CLI::App& app) {
       "seed and distributions. Every case is validated before any runs. DIR receives study.json,\n"
       "summary.csv, report.txt, statistics.csv (Monte-Carlo), plots/ and cases/NNNN_NAME/results.json.\n"
       "Results do not depend on --jobs. With --shard I/N only the cases with index % N == I run and\n"
-      "DIR receives study.json and cases/; `shipman merge` then writes the summary.\n"
+      "DIR receives study.json and cases/; `shipman merge` then writes the summary.\n"      "The work is bounded before any case runs: memory above SHIPMAN_MEMORY_LIMIT_GB (default 8)\n"
+      "or outputs beyond the free disk are refused (docs/study.md section 9).\n"
       "Exit codes: 0 ok, 1 bad input, 2 bad usage, 3 cannot write output, 4 some case failed.");
   study_->add_option("study", study_file_, "Study file (TOML, docs/study.md)")->required()->check(CLI::ExistingFile);
   study_->add_option("-o,--output", output_dir_, "Output directory (required unless --list)");
