@@ -3,6 +3,7 @@
 // library. Every message names what was found: `type_name` says it in words, `line_of`
 // where, `suggestion` which known key was probably meant.
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <toml++/toml.h>
@@ -22,6 +23,14 @@ std::string type_name(const toml::node& n);
 /// "FILE:LINE: KEY: message" -> "KEY: message" (the location of a loader warning about a
 /// table printed back and read again means nothing).
 std::string strip_location(const std::string& w, const std::string& file);
+
+/// A number node's value as a double, integers of any size included (toml++'s
+/// value<double>() gives nothing for an integer beyond 2^53); nothing for another type.
+inline std::optional<double> number_of(const toml::node& n) {
+  if (const auto* i = n.as_integer()) return static_cast<double>(i->get());
+  if (const auto* f = n.as_floating_point()) return f->get();
+  return std::nullopt;
+}
 
 /// The line a node starts on.
 int line_of(const toml::node& n);

@@ -47,6 +47,12 @@ row "reverse spiral step" "$exe" predict $m --reverse-spiral -0.5,0.5,0
 row "tolerance" "$exe" predict $m --rtol 0
 row "history interval" "$exe" predict $m --history-interval often
 row "history interval, classic" "$exe" predict $m --classic --history-interval 2.5
+row "not a finite number" "$exe" predict $m --pull-out nan
+row "beyond a double" "$exe" predict $m --turning-circle 1e400
+row "zig-zag heading" "$exe" predict $m --zigzag 20/inf
+row "zig-zag empty field" "$exe" predict $m --zigzag 20/20/port/
+row "too much memory (step)" "$exe" predict $m --classic --step 0.001
+row "too much memory (duration)" "$exe" predict $m --zigzag 20/20/port/1e7
 row "unknown option" "$exe" predict $m --frobnicate
 row "missing file" "$exe" predict /nonexistent.toml
 row "--set value" "$exe" predict $m "--set=steering.rate=-2 deg/s"
