@@ -139,8 +139,8 @@ std::string cli_option(const std::string& key) {
 }
 
 /// The bounds of docs/cli.md "Work and memory bounds", before anything runs: refuses what
-/// cannot fit in memory (exit 1, naming the option to change) or on the output's disk
-/// (exit 3), warns above 1 GB of either.
+/// cannot fit in memory (exit 1, naming the option to change); warns when the outputs could
+/// exceed the disk's free space, and above 1 GB of either.
 void check_work(const PredictionSpec& spec, PredictionOptions& options, const std::string& output_dir) {
   options.memory_limit_bytes = cli::memory_limit_bytes();
   const WorkEstimate work = estimate_work(spec, options);
@@ -153,10 +153,14 @@ void check_work(const PredictionSpec& spec, PredictionOptions& options, const st
     std::cerr << fmt::format("shipman: warning: the histories could take up to {} of memory ({:.3g} s simulated, "
                              "mostly {})\n", byte_text(work.memory_bytes), work.simulated_time, work.dominant);
   if (output_dir.empty()) return;
+  // The estimate is an upper bound (every turn to its time limit), often many times the
+  // real size, and the set is written whole or not at all: a disk that fills fails the run
+  // with exit 3 and keeps the previous set. So a warning here, not a refusal.
   if (const auto free = cli::free_bytes(output_dir); free && work.output_bytes > *free)
-    throw OutputError(fmt::format("{}: the outputs could take up to {} and the disk has {} free; make the step larger "
-                                  "or the maneuvers shorter", output_dir, byte_text(work.output_bytes), byte_text(*free)));
-  if (work.output_bytes > kWarnOutputBytes)
+    std::cerr << fmt::format("shipman: warning: {}: the outputs could take up to {} and the disk has {} free; if it "
+                             "fills, the run fails (exit 3) and the previous outputs stay as they were\n",
+                             output_dir, byte_text(work.output_bytes), byte_text(*free));
+  else if (work.output_bytes > kWarnOutputBytes)
     std::cerr << fmt::format("shipman: warning: the outputs in {}/ could take up to {}\n", output_dir,
                              byte_text(work.output_bytes));
 }
@@ -273,6 +277,10 @@ int run_predict(const PredictArgs& a) {
     }
   }();
   p.provenance.input_sha256 = file.sha256;
+  for (auto& w : p.warnings)  // a warning about a value given by --set names the option, not the file
+    for (const auto& [key, option] : file.set_keys)
+      if (const std::string at = a.ship_file + ": " + key + ": "; w.compare(0, at.size(), at) == 0)
+        w = option + ": " + w.substr(a.ship_file.size() + 2);
   for (const auto& w : p.warnings) std::cerr << "shipman: warning: " << w << "\n";
   p.warnings.insert(p.warnings.begin(), file.warnings.begin(), file.warnings.end());
   const bool failed = !failed_runs(p).empty();
@@ -414,7 +422,7 @@ static int run(int argc, char** argv) {
       "--set leaves it; each maneuver option above replaces its family's values; --maneuvers keeps\n"
       "only the families it names, and each --no-* flag removes one (docs/cli.md).\n"
       "A run whose histories could take more than SHIPMAN_MEMORY_LIMIT_GB (default 8) is refused\n"
-      "before it starts, one whose outputs could not fit on the disk too (docs/cli.md).\n"
+      "before it starts; outputs that may not fit on the disk are warned about (docs/cli.md).\n"
       "Exit codes: 0 ok, 1 bad input, 2 bad usage, 3 cannot write output, 4 a maneuver failed.");
   predict_cmd->add_option("ship", a.ship_file, "Ship file (TOML, docs/ship-file.md)")->required()->check(CLI::ExistingFile);
   predict_cmd->add_option("--set", a.settings, kSetHelp)->check(kSettingCheck);

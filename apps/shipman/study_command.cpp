@@ -121,7 +121,8 @@ class ProgressDisplay {
   double last_time_ = 0;
 };
 
-/// Refuses a study that cannot fit in memory (exit 1) or on the output's disk (exit 3);
+/// Refuses a study that cannot fit in memory (exit 1); warns when its outputs may not fit on
+/// the output's disk;
 /// warns above 1 GB of either (docs/study.md "Work and memory bounds").
 void check_study_work(const StudyWork& w, double memory_limit, const std::string& output_dir) {
   if (w.memory_bytes > memory_limit)
@@ -131,10 +132,12 @@ void check_study_work(const StudyWork& w, double memory_limit, const std::string
                                    "shorter (or raise the limit, docs/study.md#work-and-memory-bounds)",
                                    byte_text(w.memory_bytes), w.largest_case, byte_text(w.largest_case_memory),
                                    byte_text(memory_limit))}});
+  // An upper bound, and the set is written whole or not at all (docs/faults.md): a warning.
   if (const auto free = free_bytes(output_dir); free && w.output_bytes > *free)
-    throw OutputError(fmt::format("{}: the study's outputs ({} cases) could take up to {} and the disk has {} free; "
-                                  "split it into shards (--shard) on other disks, or set [output] histories = false",
-                                  output_dir, w.cases, byte_text(w.output_bytes), byte_text(*free)));
+    std::cerr << fmt::format("shipman: warning: {}: the study's outputs ({} cases) could take up to {} and the disk "
+                             "has {} free; if it fills, the study fails (exit 3) and {} stays as it was; split it "
+                             "into shards (--shard) on other disks, or set [output] histories = false\n",
+                             output_dir, w.cases, byte_text(w.output_bytes), byte_text(*free), output_dir);
   if (w.memory_bytes > kWarnMemoryBytes)
     std::cerr << fmt::format("shipman: warning: the cases running at once could take up to {} of memory\n",
                              byte_text(w.memory_bytes));
@@ -182,8 +185,9 @@ StudyCommands::StudyCommands(CLI::App& app) {
       "seed and distributions. Every case is validated before any runs. DIR receives study.json,\n"
       "summary.csv, report.txt, report.html, statistics.csv (Monte-Carlo), plots/ and cases/NNNN_NAME/results.json.\n"
       "Results do not depend on --jobs. With --shard I/N only the cases with index % N == I run and\n"
-      "DIR receives study.json and cases/; `shipman merge` then writes the summary.\n"      "The work is bounded before any case runs: memory above SHIPMAN_MEMORY_LIMIT_GB (default 8)\n"
-      "or outputs beyond the free disk are refused (docs/study.md section 9).\n"
+      "DIR receives study.json and cases/; `shipman merge` then writes the summary.\n"
+      "The work is bounded before any case runs: memory above SHIPMAN_MEMORY_LIMIT_GB (default 8)\n"
+      "is refused; outputs that may not fit on the disk are warned about (docs/study.md section 9).\n"
       "Exit codes: 0 ok, 1 bad input, 2 bad usage, 3 cannot write output, 4 some case failed.");
   study_->add_option("study", study_file_, "Study file (TOML, docs/study.md)")->required()->check(CLI::ExistingFile);
   study_->add_option("-o,--output", output_dir_,

@@ -13,6 +13,7 @@
 #include <toml++/toml.h>
 
 #include "io/toml_path.hpp"
+#include "shipman/core/provenance.hpp"
 #include "io/toml_text.hpp"
 #include "study/study_options.hpp"
 
@@ -138,6 +139,7 @@ ShipFile load_ship_file(const std::filesystem::path& path, const std::vector<Shi
       if (const int l = line_in_file(key)) lines[key] = l;
   f.key_lines = std::move(lines);
   f.set_keys = std::move(set_keys);
+  f.sha256 = sha256_hex(text.str());  // the file as read; the values set are in the command line
   return f;
 }
 

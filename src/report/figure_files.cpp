@@ -5,6 +5,9 @@
 #include "shipman/report/plots.hpp"
 
 #include <filesystem>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <fmt/format.h>
 #include <fstream>
 #include <sstream>
@@ -62,10 +65,12 @@ void write_figure(const Figure& figure, const fs::path& dir, const std::vector<P
     const fs::path temporary = files.reserve(target);
     if (format == PlotFormat::Svg) {
       const std::string svg = svg_document(figure, temporary);
-      std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-      out << svg;
-      out.close();
-      if (!out) throw OutputError(fmt::format("cannot write {}: write failed", target.string()));
+      std::FILE* out = std::fopen(temporary.c_str(), "wb");
+      bool ok = out && std::fwrite(svg.data(), 1, svg.size(), out) == svg.size() && std::fflush(out) == 0;
+      const int error = ok ? 0 : errno;
+      if (out && std::fclose(out) != 0 && ok) ok = false;
+      if (!ok)
+        throw OutputError(fmt::format("cannot write {}: {}", target.string(), std::strerror(error ? error : errno)));
     } else {
       render_figure(figure, format, temporary, png_width);
     }

@@ -8,6 +8,17 @@ set -u
 exe=$1; mariner=$2
 dir=$(mktemp -d); trap 'rm -rf "$dir"' EXIT
 fail() { printf 'FAIL: %s\n' "$1"; exit 1; }
+# Two results.json alike but for their provenance (the file's name and SHA-256, the
+# command line and the date differ by design: docs/results.md section 3.0) and where their
+# warnings place a value (the file's line, or --set).
+same_json() {
+  python3 -c 'import json, sys
+a, b = (json.load(open(f)) for f in sys.argv[1:3])
+for d in (a, b):
+    d.pop("provenance", None)
+    d["warnings"] = [w.split(": ", 1)[-1] for w in d.get("warnings", [])]
+sys.exit(0 if a == b else 1)' "$1" "$2"
+}
 quick=(--maneuvers turning,zigzag,pull-out --turning-rudders 35)
 
 # A quantity, unquoted for TOML: the same as editing the file.
@@ -16,9 +27,9 @@ cmp -s "$mariner" "$dir/slow.toml" && fail "sed did not change steering.rate"
 "$exe" predict "$mariner" "${quick[@]}" --json --set 'steering.rate=1.5 deg/s' > "$dir/set.json" || fail "predict --set exited $?"
 "$exe" predict "$dir/slow.toml" "${quick[@]}" --json > "$dir/edited.json" || fail "predict (edited) exited $?"
 sed -i 's#'"$dir"'/slow.toml#'"$mariner"'#g' "$dir/edited.json"  # the file's name, if it is recorded
-cmp -s "$dir/set.json" "$dir/edited.json" || fail "--set steering.rate differs from the edited file"
+same_json "$dir/set.json" "$dir/edited.json" || fail "--set steering.rate differs from the edited file"
 "$exe" predict "$mariner" "${quick[@]}" --json > "$dir/plain.json"
-cmp -s "$dir/set.json" "$dir/plain.json" && fail "--set steering.rate changed nothing"
+same_json "$dir/set.json" "$dir/plain.json" && fail "--set steering.rate changed nothing"
 
 # A table value sets the keys it names and leaves the rest of the section.
 sed -e 's#^NRDOT = 82.9#NRDOT = 75.0#' -e 's#^NV  *= .*#NV = -300.0#' "$mariner" > "$dir/coef.toml"
@@ -26,12 +37,12 @@ grep -q '^NRDOT = 75.0' "$dir/coef.toml" && grep -q '^NV = -300.0' "$dir/coef.to
 "$exe" predict "$mariner" "${quick[@]}" --json --set 'coefficients={ NRDOT = 75.0, NV = -300.0 }' > "$dir/set.json" || fail "table --set exited $?"
 "$exe" predict "$dir/coef.toml" "${quick[@]}" --json > "$dir/edited.json"
 sed -i 's#'"$dir"'/coef.toml#'"$mariner"'#g' "$dir/edited.json"
-cmp -s "$dir/set.json" "$dir/edited.json" || fail "--set coefficients={...} differs from the edited file"
+same_json "$dir/set.json" "$dir/edited.json" || fail "--set coefficients={...} differs from the edited file"
 
 # imo takes --set too.
 "$exe" imo "$mariner" --json --set 'steering.rate="1.5 deg/s"' > "$dir/imo_set.json" || fail "imo --set exited $?"
 "$exe" imo "$dir/slow.toml" --json > "$dir/imo_edited.json"
-cmp -s "$dir/imo_set.json" "$dir/imo_edited.json" || fail "imo --set differs from the edited file"
+same_json "$dir/imo_set.json" "$dir/imo_edited.json" || fail "imo --set differs from the edited file"
 
 # --maneuvers: exactly the families named.
 families() {  # results.json on stdin -> "turning zigzag ..." of the families that ran
@@ -60,5 +71,5 @@ got=$("$exe" predict "$dir/standard.toml" --set maneuvers.imo=false --json | fam
 "$exe" predict "$dir/standard.toml" --set maneuvers.imo=false --maneuvers spiral --json > "$dir/spiral.json"
 [ "$(families < "$dir/spiral.json")" = "spiral" ] || fail "--maneuvers spiral over an empty [maneuvers] ran: $(families < "$dir/spiral.json")"
 "$exe" predict "$dir/standard.toml" --maneuvers spiral --json > "$dir/spiral_standard.json"
-cmp -s "$dir/spiral.json" "$dir/spiral_standard.json" || fail "the filled-in spiral is not the standard set's"
+same_json "$dir/spiral.json" "$dir/spiral_standard.json" || fail "the filled-in spiral is not the standard set's"
 echo "ok"
