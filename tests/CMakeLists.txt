@@ -79,6 +79,13 @@ shipman_cli_test(report_undefined_slope 0 "SLOPE OF R-D CURVE = UNDEFINED" ${SHI
 add_test(NAME cli.report_no_inf_nan
          COMMAND bash -c "! \"$1\" predict \"$2\" 2>/dev/null | grep -Ei '(^|[^a-z])(inf|nan)([^a-z]|$)'" _ ${SHIPMAN_EXE} ${BAD}/warn_no_forces.toml)
 shipman_cli_test(warn_unstable 0 "stability criterion C = .* is not positive" ${SHIPMAN_EXE} check ${BAD}/warn_sign.toml)
+# An option the run would ignore is a usage error (docs/cli.md, "Options that would be ignored").
+shipman_cli_test(bad_ignored_no_plots 2 "--no-plots: only with -o DIR" ${SHIPMAN_EXE} predict ${MARINER} --no-plots)
+shipman_cli_test(bad_ignored_json_with_output 2 "--json: prints results.json to standard output, so only without -o" ${SHIPMAN_EXE} predict ${MARINER} --json -o ${CMAKE_CURRENT_BINARY_DIR}/never-written)
+shipman_cli_test(bad_ignored_rtol_classic 2 "--rtol: has no effect with the classic integrator" ${SHIPMAN_EXE} predict ${MARINER} --classic --rtol 1e-6)
+shipman_cli_test(bad_ignored_step_adaptive 2 "--step: has no effect with the adaptive integrator" ${SHIPMAN_EXE} predict ${MARINER} --step 0.5)
+shipman_cli_test(bad_ignored_imo_rtol_classic 2 "--rtol: has no effect with --classic" ${SHIPMAN_EXE} imo ${MARINER} --classic --rtol 1e-6)
+shipman_cli_test(bad_spiral_step_time_negative 2 "--spiral-max-step-time: expected a number above 0, found -1" ${SHIPMAN_EXE} predict ${MARINER} --spiral-max-step-time -1)
 shipman_cli_test(bad_rtol_option 2 "--rtol: expected a tolerance from 1e-14 to 1e-2, found 0" ${SHIPMAN_EXE} predict ${MARINER} --rtol 0)
 # Histories at an interval and the plot convention (docs/results.md section 5, docs/plots.md section 1).
 shipman_cli_test(bad_history_interval_form 2 "--history-interval: expected a number of seconds or \"step\", found \"often\""

@@ -338,6 +338,33 @@ int run_check(const std::string& path) {
 
 }  // namespace
 
+/// The first option of `cmd` that the run would ignore, as a message ("" when none): the
+/// outputs' options without -o, --json with -o, and the other integrator's settings.
+static std::string ignored_options(const CLI::App& cmd, const PredictArgs& a) {
+  const auto given = [&](const char* name) { return cmd.get_option_no_throw(name) && cmd.count(name) > 0; };
+  if (a.imo_only) {
+    if (a.classic && a.integrator.empty())
+      for (const char* name : {"--rtol", "--max-step"})
+        if (given(name)) return fmt::format("{}: has no effect with --classic (the classic integrator has a fixed step)", name);
+    return {};
+  }
+  if (a.output_dir.empty()) {
+    for (const char* name : {"--no-plots", "--plot-convention"})
+      if (given(name)) return fmt::format("{}: only with -o DIR (the plots are written there)", name);
+  } else if (a.json) {
+    return "--json: prints results.json to standard output, so only without -o (DIR receives results.json)";
+  }
+  const bool classic = a.integrator.empty() ? a.classic : a.integrator == "classic";
+  if (classic) {
+    for (const char* name : {"--rtol", "--max-step"})
+      if (given(name)) return fmt::format("{}: has no effect with the classic integrator (a fixed step: --step)", name);
+  } else if (given("--step")) {
+    return "--step: has no effect with the adaptive integrator (--rtol, --max-step); add --classic or "
+           "--integrator classic";
+  }
+  return {};
+}
+
 /// A CLI11 validator from one of the library's option bounds (shipman/model/validate.hpp),
 /// so that `--step` and a study's `options.step_s` are held to the same bounds. (CLI11's
 /// Range would print its bounds with %f, 1e-14 as 0.000000.)
@@ -361,6 +388,15 @@ static const CLI::Validator kFinite(
       return {};
     },
     "FINITE");
+/// A finite number above 0 (CLI11's PositiveNumber would print its range with the largest
+/// double written out in 309 digits).
+static const CLI::Validator kPositiveFinite(
+    [](std::string& text) -> std::string {
+      if (std::string why = kFinite(text); !why.empty()) return why;
+      if (!(std::stod(text) > 0)) return "expected a number above 0, found " + text;
+      return {};
+    },
+    "POSITIVE");
 static const CLI::Validator kToleranceRange = bounds_validator(shipman::tolerance_problem, "1e-14..1e-2");
 static const CLI::Validator kStepRange = bounds_validator(shipman::classic_step_problem, "1e-6..100");
 static const CLI::Validator kHistoryInterval(
@@ -475,7 +511,7 @@ static int run(int argc, char** argv) {
   predict_cmd->add_option("--spiral-dsmd", a.spiral_dsmd, "Spiral steps DSMD1..DSMD3 [deg], e.g. 5,1,5")->check(kFinite)->delimiter(',');
   predict_cmd->add_option("--spiral-max-step-time", a.spiral_max_step_time,
                           "Limit the time of each spiral step [s] (the report's sloped loop)")
-      ->check(kFinite & CLI::PositiveNumber);
+      ->check(kPositiveFinite);
   predict_cmd->add_flag("--no-spiral", a.no_spiral, "Do not run the spiral");
   predict_cmd->add_flag("--no-imo", a.no_imo, "Do not run the IMO maneuvers and assessment (docs/imo.md)");
   predict_cmd->add_option("--pull-out", a.pull_outs,
@@ -503,7 +539,8 @@ static int run(int argc, char** argv) {
       "initial-turning test to either side, and the 10/10 and 20/20 zig-zags started to either side;\n"
       "prints each criterion's value, limit, margin and verdict (definitions: docs/imo.md).\n"
       "Stopping ability is reported as not assessed (no astern-thrust model).\n"
-      "Exit codes: 0 assessed (whatever the verdict), 1 bad input, 2 bad usage, 4 a maneuver failed.");
+      "Exit codes: 0 assessed (whatever the verdict), 1 bad input, 2 bad usage, 3 cannot write output,\n"
+      "4 a maneuver failed.");
   imo_cmd->add_option("ship", imo_args.ship_file, "Ship file (TOML, docs/ship-file.md)")->required()->check(CLI::ExistingFile);
   imo_cmd->add_option("--set", imo_args.settings, kSetHelp)->check(kSettingCheck);
   imo_cmd->add_flag("--classic", imo_args.classic, "Use the 1965 integrator (semi-implicit Euler, dt = 1 s)");
@@ -528,6 +565,14 @@ static int run(int argc, char** argv) {
     const int code = app.exit(e);
     if (code != 0) std::cerr << shipman::cli::usage_suggestions(app, argc, argv);
     return code == 0 ? kOk : kUsage;
+  }
+  // An option the run would ignore is a usage error, never a silent choice.
+  for (auto [cmd, args] : {std::pair{predict_cmd, &a}, std::pair{imo_cmd, &imo_args}}) {
+    if (!cmd->parsed()) continue;
+    if (const std::string why = ignored_options(*cmd, *args); !why.empty()) {
+      std::cerr << why << "\nRun with --help for more information.\n";
+      return kUsage;
+    }
   }
   try {
     if (predict_cmd->parsed()) return run_predict(a);

@@ -296,7 +296,7 @@ std::string max_step_problem(double seconds) {
 
 std::string history_interval_problem(double seconds, const IntegratorOptions& integrator) {
   if (seconds == 0) return {};
-  if (auto why = bounded(seconds, 1e-3, 1e5, "an interval in seconds, 1e-3 to 1e5 (or 0 for every step)"); !why.empty())
+  if (auto why = bounded(seconds, 1e-3, 1e5, "an interval in seconds, 1e-3 to 1e5 (or \"step\" for every step)"); !why.empty())
     return why;
   if (integrator.kind == IntegratorKind::Classic) {
     const double steps = seconds / integrator.classic_step;

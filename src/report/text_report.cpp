@@ -436,8 +436,11 @@ std::string text_report(const Prediction& p) {
     pages.line("");
     for (const PullOutResult& r : p.pull_outs) {
       const double end = r.run.trajectory.size() ? r.run.trajectory.back().t : 0.0;
+      // A residual rate that rounds to zero prints as 0.0000, not -0.0000.
+      const auto rate4 = [](double rate) { return std::abs(rate) < 0.5e-4 ? 0.0 : rate; };
       pages.line(fmt::format("{:10.1f}{:12.0f}{:16.4f}{:16.4f}{:12.0f}", deg(r.run.rudder), r.run.t_release,
-                             deg(r.measures.release_yaw_rate), deg(r.measures.residual_yaw_rate), end - r.run.t_release) +
+                             rate4(deg(r.measures.release_yaw_rate)), rate4(deg(r.measures.residual_yaw_rate)),
+                             end - r.run.t_release) +
                  (r.run.result.ok() ? "" : "  FAILED: " + r.run.result.message));
     }
     // A verdict when there is a turn to each side.
