@@ -66,9 +66,9 @@ std::vector<fs::path> write_text_outputs(const Prediction& p, const fs::path& di
     paths.push_back(dir / f.name);
     files.emplace_back(dir / f.name, std::move(f.content));
   }
-  const DeferredSignals defer;
   OutputFiles outputs;
-  outputs.add(files);
+  outputs.add(files);  // the long part, interruptible: an interrupt leaves only hidden temporaries
+  const DeferredSignals defer;  // the renames only: milliseconds
   outputs.commit();
   return paths;
 }

@@ -134,7 +134,7 @@ Prediction predict(const ShipData& ship, const PredictionSpec& spec,
   std::vector<InputProblem> problems = validate(ship);
   for (auto&& list : {validate(spec, ship), validate(options)}) problems.insert(problems.end(), list.begin(), list.end());
   if (problems.empty()) {  // the bounds need a valid spec (finite durations, whole spiral steps)
-    const WorkEstimate work = estimate_work(spec, options);
+    const WorkEstimate work = estimate_work(spec, options, linear_turn_rate(ship));
     if (std::string why = work_problem(work, options.memory_limit_bytes); !why.empty()) {
       const bool small_step = options.integrator.kind == IntegratorKind::Classic && options.integrator.classic_step < 1;
       problems.push_back({"", 0, small_step ? "options.step_s" : work.dominant_key, std::move(why)});

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <fmt/format.h>
 
+#include "shipman/analysis/stability.hpp"
 #include "shipman/core/state.hpp"
 #include "shipman/maneuver/maneuvers.hpp"
 
@@ -25,12 +27,47 @@ struct Group {
 
 HistoryRowBytes history_row_bytes() { return {}; }
 
-WorkEstimate estimate_work(const PredictionSpec& spec, const PredictionOptions& options) {
+TurnRate linear_turn_rate(const ShipData& ship) {
+  const Coefficients& c = ship.coefficients;
+  const double L = ship.particulars.length_between_perpendiculars, u0 = ship.approach_speed;
+  const Stability s = linear_stability(c, L, u0, 0);
+  TurnRate rate;
+  rate.rudder_rate = ship.steering.rate;
+  const double neutral = c[Coef::ND] != 0 ? -c[Coef::N0] / c[Coef::ND] : NAN;
+  if (!(s.C > 0) || !std::isfinite(s.r_delta_slope) || !std::isfinite(neutral)) return rate;
+  rate.yaw_rate_per_rudder = std::abs(s.r_delta_slope);
+  rate.neutral_rudder = neutral;
+  return rate;
+}
+
+double turn_duration_bound(double command, double heading_change, double time_limit, const TurnRate& rate) {
+  const double effective = std::min(std::abs(command), kLinearRudderLimit) - std::abs(rate.neutral_rudder);
+  if (!(rate.yaw_rate_per_rudder > 0) || !(rate.rudder_rate > 0) || !(effective > 0)) return time_limit;
+  const double travel = (std::abs(command) + std::abs(rate.neutral_rudder)) / rate.rudder_rate;
+  const double turning = heading_change * kTurnRateSafetyFactor / (rate.yaw_rate_per_rudder * effective);
+  const double bound = travel + turning;
+  return std::isfinite(bound) ? std::min(bound, time_limit) : time_limit;
+}
+
+WorkEstimate estimate_work(const PredictionSpec& spec, const PredictionOptions& options, const TurnRate& rate) {
   std::vector<Group> groups;
-  const double turns = 2.0 * static_cast<double>(spec.turning_parameter_rudders.size());
-  groups.push_back({turns, spec.turning_time_limit, false, false, "turns", "maneuvers.turning_time_limit_s"});
-  groups.push_back({static_cast<double>(spec.turning_circle_rudders.size()), spec.turning_time_limit, true, true,
-                    "turning circles", "maneuvers.turning_time_limit_s"});
+  // Each turn is its own group: its bound depends on its rudder angle.
+  auto turn_group = [&](double command, double heading, double limit, bool written, const char* what,
+                        const std::string& key) {
+    const double bound = turn_duration_bound(command, heading, limit, rate);
+    for (Group& g : groups)  // turns of equal bound share a group (one line in the message)
+      if (g.what == what && g.seconds_each == bound) {
+        g.runs += 1;
+        return;
+      }
+    groups.push_back({1, bound, written, written, what, key});
+  };
+  const std::string turn_key = "maneuvers.turning_time_limit_s";
+  for (const double a : spec.turning_parameter_rudders)
+    for (const double side : {1.0, -1.0}) turn_group(side * a, spec.turning_heading_change, spec.turning_time_limit,
+                                                     false, "turns", turn_key);
+  for (const double a : spec.turning_circle_rudders)
+    turn_group(a, spec.turning_heading_change, spec.turning_time_limit, true, "turning circles", turn_key);
   for (std::size_t i = 0; i < spec.zigzags.size(); ++i)
     groups.push_back({1, spec.zigzags[i].duration, true, true, "zig-zag",
                       fmt::format("maneuvers.zigzag[{}].duration_s", i)});
@@ -46,9 +83,11 @@ WorkEstimate estimate_work(const PredictionSpec& spec, const PredictionOptions& 
   if (spec.reverse_spiral)
     groups.push_back({static_cast<double>(spec.reverse_spiral->yaw_rates.size()), spec.reverse_spiral->max_time, true,
                       false, "reverse-spiral points", "maneuvers.reverse_spiral.step_deg_s"});
-  if (spec.imo) {  // src/imo_runs.cpp: two turns, two initial turns, four zig-zags
-    groups.push_back({2, 20000, false, false, "IMO turns", "maneuvers.imo"});
-    groups.push_back({2, 2000, false, false, "IMO initial turns", "maneuvers.imo"});
+  if (spec.imo) {  // src/imo_runs.cpp: two turns (35 deg or less, to 180 deg), two initial turns (10 deg), four zig-zags
+    groups.push_back({2, turn_duration_bound(0.6108652381980153, std::numbers::pi, 20000, rate), false, false,
+                      "IMO turns", "maneuvers.imo"});
+    groups.push_back({2, turn_duration_bound(0.17453292519943295, std::numbers::pi / 18, 2000, rate), false, false,
+                      "IMO initial turns", "maneuvers.imo"});
     groups.push_back({4, 1500, false, false, "IMO zig-zags", "maneuvers.imo"});
   }
 

@@ -126,7 +126,7 @@ shipman_cli_test(bad_zigzag_heading_inf 1 "--zigzag: HEADING: expected a heading
 shipman_cli_test(bad_zigzag_empty_field 1 "--zigzag: expected RUDDER/HEADING.*\\(empty field\\)" ${SHIPMAN_EXE} predict ${MARINER} --zigzag 20/20/port/)
 shipman_cli_test(bad_memory_limit_env 1 "SHIPMAN_MEMORY_LIMIT_GB: expected a number of gigabytes" ${CMAKE_COMMAND} -E env SHIPMAN_MEMORY_LIMIT_GB=nan ${SHIPMAN_EXE} predict ${MARINER})
 # Work and memory bounds (issue 11 item 4): refused before anything runs, saying how much.
-shipman_cli_test(bad_work_tiny_step 1 "--step: the histories could take up to 113.2 GB of memory" ${SHIPMAN_EXE} predict ${MARINER} --classic --step 0.001)
+shipman_cli_test(bad_work_tiny_step 1 "--step: the histories could take up to 51.7 GB of memory" ${SHIPMAN_EXE} predict ${MARINER} --classic --step 0.001)
 shipman_cli_test(bad_work_long_zigzag 1 "--zigzag: the histories could take up to .* GB of memory .*a zig-zag of up to 1e\\+07 s" ${SHIPMAN_EXE} predict ${MARINER} --zigzag 20/20/port/1e7)
 
 # Bad input: one clear message naming file, line and key; nothing is written.
@@ -164,6 +164,7 @@ foreach(case_regex
 endforeach()
 
 add_test(NAME cli.sigint_keeps_outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/sigint.sh ${SHIPMAN_EXE} ${MARINER})
+add_test(NAME cli.sigint_during_long_write COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/sigint_long_write.sh ${SHIPMAN_EXE} ${MARINER})
 # Output sets survive a kill at any instant (docs/faults.md): fewer trials under the
 # sanitizers, whose runs are many times slower.
 if(SHIPMAN_SANITIZE)
@@ -201,6 +202,11 @@ shipman_cli_test(study_list 0 "OK: .*3 cases \\(cases\\)" ${SHIPMAN_EXE} study $
 shipman_cli_test(study_memory_bound 1 "--jobs: the cases running at once could take up to .* above the limit of 1 MB"
                  ${CMAKE_COMMAND} -E env SHIPMAN_MEMORY_LIMIT_GB=0.001 ${SHIPMAN_EXE} study
                  ${PROJECT_SOURCE_DIR}/examples/power_plant/study.toml -o ${CMAKE_CURRENT_BINARY_DIR}/study_memory_bound)
+# Refused from the first case, before the other 999999 are built (minutes): the timeout shows it.
+shipman_cli_test(study_refused_early 1 "--jobs: the cases running at once could take up to .* above the limit of 2.0 GB"
+                 ${CMAKE_COMMAND} -E env SHIPMAN_MEMORY_LIMIT_GB=2 ${SHIPMAN_EXE} study
+                 ${CMAKE_CURRENT_SOURCE_DIR}/study/huge_monte_carlo.toml --jobs 2 -o ${CMAKE_CURRENT_BINARY_DIR}/study_refused_early)
+set_tests_properties(cli.study_refused_early PROPERTIES TIMEOUT 30)
 foreach(case_regex
     "unknown_key|unknown_key.toml:8: coefficients.NRDTO: unknown key \\(did you mean \"NRDOT\"\\?\\) \\(in case \"heavier\"\\)"
     "empty_grid|empty_grid.toml:8: grid\\[0\\].values: empty grid"

@@ -141,9 +141,10 @@ std::string cli_option(const std::string& key) {
 /// The bounds of docs/cli.md "Work and memory bounds", before anything runs: refuses what
 /// cannot fit in memory (exit 1, naming the option to change); warns when the outputs could
 /// exceed the disk's free space, and above 1 GB of either.
-void check_work(const PredictionSpec& spec, PredictionOptions& options, const std::string& output_dir) {
+void check_work(const ShipData& ship, const PredictionSpec& spec, PredictionOptions& options,
+                const std::string& output_dir) {
   options.memory_limit_bytes = cli::memory_limit_bytes();
-  const WorkEstimate work = estimate_work(spec, options);
+  const WorkEstimate work = estimate_work(spec, options, linear_turn_rate(ship));
   if (std::string why = work_problem(work, options.memory_limit_bytes); !why.empty()) {
     const bool small_step = options.integrator.kind == IntegratorKind::Classic && options.integrator.classic_step < 1;
     const std::string key = small_step ? "options.step_s" : work.dominant_key;
@@ -153,8 +154,8 @@ void check_work(const PredictionSpec& spec, PredictionOptions& options, const st
     std::cerr << fmt::format("shipman: warning: the histories could take up to {} of memory ({:.3g} s simulated, "
                              "mostly {})\n", byte_text(work.memory_bytes), work.simulated_time, work.dominant);
   if (output_dir.empty()) return;
-  // The estimate is an upper bound (every turn to its time limit), often many times the
-  // real size, and the set is written whole or not at all: a disk that fills fails the run
+  // The estimate is an upper bound (turns at a quarter of the linear yaw rate, or to their
+  // time limit), often several times the real size, and the set is written whole or not at all: a disk that fills fails the run
   // with exit 3 and keeps the previous set. So a warning here, not a refusal.
   if (const auto free = cli::free_bytes(output_dir); free && work.output_bytes > *free)
     std::cerr << fmt::format("shipman: warning: {}: the outputs could take up to {} and the disk has {} free; if it "
@@ -263,7 +264,7 @@ int run_predict(const PredictArgs& a) {
     q.key = option;
   }
   if (!problems.empty()) throw InputError(problems);
-  check_work(spec, options, a.output_dir);
+  check_work(file.ship, spec, options, a.output_dir);
 
   // Checked and locked before the computing, so that a refusal comes at once and a second
   // run into the same directory is refused (docs/faults.md).

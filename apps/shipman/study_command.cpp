@@ -93,6 +93,27 @@ class ProgressDisplay {
     else if (mode == "lines") mode_ = Mode::Lines;
     else mode_ = isatty(fileno(stderr)) ? Mode::Bar : Mode::Lines;
   }
+  /// The validation's progress: shown only once it has taken 2 s, so that a small study
+  /// prints nothing.
+  void validating(std::size_t built, std::size_t total, double elapsed) {
+    if (mode_ == Mode::None || total == 0 || elapsed < 2) return;
+    const double left = built ? elapsed / static_cast<double>(built) * static_cast<double>(total - built) : 0;
+    if (mode_ == Mode::Bar) {
+      std::fprintf(stderr, "\rshipman: study: validating %zu/%zu cases, %.1f s, about %.0f s left   ", built, total,
+                   elapsed, left);
+      if (built == total) std::fprintf(stderr, "\n");
+      std::fflush(stderr);
+      return;
+    }
+    const std::size_t decile = 10 * built / total;
+    if (built == total || decile > last_decile_ || elapsed - last_time_ >= 10) {
+      last_decile_ = decile;
+      last_time_ = elapsed;
+      std::fprintf(stderr, "shipman: study: %zu/%zu cases validated, %.1f s\n", built, total, elapsed);
+      std::fflush(stderr);
+    }
+    if (built == total) last_decile_ = 0, last_time_ = 0;  // the runs' progress starts afresh
+  }
   void update(const StudyProgress& p) {
     if (mode_ == Mode::None || p.total == 0) return;
     const double left = p.done ? p.elapsed / static_cast<double>(p.done) * static_cast<double>(p.total - p.done) : 0;
@@ -124,7 +145,8 @@ class ProgressDisplay {
 /// Refuses a study that cannot fit in memory (exit 1); warns when its outputs may not fit on
 /// the output's disk;
 /// warns above 1 GB of either (docs/study.md "Work and memory bounds").
-void check_study_work(const StudyWork& w, double memory_limit, const std::string& output_dir) {
+/// With `warn` false only refuses (the warnings were given from the early estimate).
+void check_study_work(const StudyWork& w, double memory_limit, const std::string& output_dir, bool warn = true) {
   if (w.memory_bytes > memory_limit)
     throw InputError({{"", 0, "--jobs",
                        fmt::format("the cases running at once could take up to {} of memory (case \"{}\" alone up to "
@@ -132,6 +154,7 @@ void check_study_work(const StudyWork& w, double memory_limit, const std::string
                                    "shorter (or raise the limit, docs/study.md#work-and-memory-bounds)",
                                    byte_text(w.memory_bytes), w.largest_case, byte_text(w.largest_case_memory),
                                    byte_text(memory_limit))}});
+  if (!warn) return;
   // An upper bound, and the set is written whole or not at all (docs/faults.md): a warning.
   if (const auto free = free_bytes(output_dir); free && w.output_bytes > *free)
     std::cerr << fmt::format("shipman: warning: {}: the study's outputs ({} cases) could take up to {} and the disk "
@@ -186,8 +209,9 @@ StudyCommands::StudyCommands(CLI::App& app) {
       "summary.csv, report.txt, report.html, statistics.csv (Monte-Carlo), plots/ and cases/NNNN_NAME/results.json.\n"
       "Results do not depend on --jobs. With --shard I/N only the cases with index % N == I run and\n"
       "DIR receives study.json and cases/; `shipman merge` then writes the summary.\n"
-      "The work is bounded before any case runs: memory above SHIPMAN_MEMORY_LIMIT_GB (default 8)\n"
-      "is refused; outputs that may not fit on the disk are warned about (docs/study.md section 9).\n"
+      "The work is bounded before any case runs, first from the first case before the others are\n"
+      "built: memory above SHIPMAN_MEMORY_LIMIT_GB (default 8) is refused; outputs that may not fit\n"
+      "on the disk are warned about (docs/study.md section 9). A long validation shows its progress.\n"
       "Exit codes: 0 ok, 1 bad input, 2 bad usage, 3 cannot write output, 4 some case failed.");
   study_->add_option("study", study_file_, "Study file (TOML, docs/study.md)")->required()->check(CLI::ExistingFile);
   study_->add_option("-o,--output", output_dir_,
@@ -230,13 +254,32 @@ int StudyCommands::run_study() const {
     std::cerr << "shipman study: -o DIR is required (or --list to validate only); see shipman study --help\n";
     return 2;  // bad usage, as CLI11's own errors
   }
-  Study study = load_study_file(study_file_);
   const double memory_limit = memory_limit_bytes();
-  for (StudyCase& c : study.cases) c.options.memory_limit_bytes = memory_limit;
-  for (const auto& w : study.warnings) std::cerr << "shipman: warning: " << w << "\n";
   StudyRunOptions options;
   options.jobs = jobs_;
   if (!shard_.empty()) std::tie(options.shard_index, options.shard_count) = parse_shard(shard_);
+  const bool complete_run = options.shard_count == 1;
+  auto plot_formats = [&](const StudyOutputSettings& output) {
+    return no_plots_ ? std::vector<std::string>{} : plots_.empty() ? output.plots : split_formats(plots_);
+  };
+  // The bounds are checked from the first case, before the others are built (a large
+  // Monte-Carlo validates for minutes), and the validation shows its progress.
+  ProgressDisplay display(progress_, quiet_);
+  StudyLoadObserver observer;
+  bool checked_early = false;
+  if (!list_)
+    observer.first_case = [&](const Study& so_far, std::size_t total) {
+      StudyRunOptions o = options;
+      o.keep_predictions = complete_run && !plot_formats(so_far.output).empty() && total <= so_far.output.overlay_limit;
+      check_study_work(estimate_study_work(so_far.cases.front(), total, so_far.output, o), memory_limit, output_dir_);
+      checked_early = true;
+    };
+  observer.progress = [&](std::size_t built, std::size_t total) {
+    display.validating(built, total, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  };
+  Study study = load_study_file(study_file_, observer);
+  for (StudyCase& c : study.cases) c.options.memory_limit_bytes = memory_limit;
+  for (const auto& w : study.warnings) std::cerr << "shipman: warning: " << w << "\n";
   if (list_) {
     print(fmt::format("{}: OK: \"{}\", {} case{} ({}), base {}\n", study_file_, study.title, study.cases.size(),
                       study.cases.size() == 1 ? "" : "s", study.kind, study.base_file));
@@ -249,9 +292,7 @@ int StudyCommands::run_study() const {
     }
     return kOk;
   }
-  const std::vector<std::string> formats = no_plots_ ? std::vector<std::string>{}
-                                           : plots_.empty() ? study.output.plots
-                                                            : split_formats(plots_);
+  const std::vector<std::string> formats = plot_formats(study.output);
   for (const auto& f : formats)
     if (f != "svg" && f != "png" && f != "pdf")
       throw InputError({{"", 0, "--plots", fmt::format("unknown plot format \"{}\"; expected svg, png or pdf", f)}});
@@ -259,10 +300,8 @@ int StudyCommands::run_study() const {
   // (docs/faults.md): cases/, the summary and the plots are one set.
   OutputDirectory out(output_dir_, "study");
   options.output_dir = out.staging();
-  const bool complete_run = options.shard_count == 1;
   options.keep_predictions = complete_run && !formats.empty() && study.cases.size() <= study.output.overlay_limit;
-  check_study_work(estimate_study_work(study, options), memory_limit, output_dir_);
-  ProgressDisplay display(progress_, quiet_);
+  check_study_work(estimate_study_work(study, options), memory_limit, output_dir_, !checked_early);
   options.progress = [&](const StudyProgress& p) { display.update(p); };
   std::vector<std::filesystem::path> written;
   std::optional<StudyPlots> plots;

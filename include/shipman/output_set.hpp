@@ -25,8 +25,11 @@ struct NamedOutput {
 std::vector<NamedOutput> prediction_text_outputs(const Prediction& p);
 
 /// Writes prediction_text_outputs(p) into `dir` (created if missing) as one set: every
-/// file replaces its predecessor or none does; an interrupt while writing takes effect
-/// after the last rename (DeferredSignals). Returns the paths written, in order. Throws
+/// file replaces its predecessor or none does. An interrupt while the files are written
+/// stops the program at once and replaces nothing (hidden temporaries ".NAME.tmp-XXXXXX"
+/// may stay: in an output set's staging directory, which the next run removes); one during
+/// the renames, which take milliseconds, takes effect after the last (DeferredSignals).
+/// Returns the paths written, in order. Throws
 /// OutputError naming the path and the reason.
 std::vector<std::filesystem::path> write_text_outputs(const Prediction& p, const std::filesystem::path& dir);
 

@@ -5,8 +5,9 @@
 /// refuses a prediction whose histories could not fit (PredictionOptions::memory_limit_bytes);
 /// the CLI and studies also warn above a threshold and compare the output with the disk.
 ///
-/// The figures are upper bounds from the planned durations: a turn counts its time limit,
-/// a spiral step its time cap, a reverse-spiral point its max_time. The classic integrator
+/// The figures are upper bounds from the planned durations: a turn counts the bound of
+/// turn_duration_bound() (from the ship's linear yaw rate, else its time limit), a spiral
+/// step its time cap, a reverse-spiral point its max_time. The classic integrator
 /// records one sample per step; the adaptive one is counted at one sample per
 /// min(max_step, 1 s) of simulated time (its steps are rarely shorter for these models).
 
@@ -30,8 +31,33 @@ struct WorkEstimate {
   std::string dominant_key;     ///< its ship-file key ("maneuvers.turning_time_limit_s")
 };
 
-/// The bound of one prediction: `spec` run with `options`.
-WorkEstimate estimate_work(const PredictionSpec& spec, const PredictionOptions& options);
+/// What the ship's data say about how fast it turns (linear theory, docs/model.md section 7):
+/// the steady yaw rate per radian of rudder at the approach speed, the neutral rudder angle
+/// (-N0/ND) and the rudder rate. An unknown rate (0) bounds every turn by its time limit.
+struct TurnRate {
+  double yaw_rate_per_rudder = 0;  ///< |r_delta_slope| [(rad/s)/rad]; 0: unknown or unstable ship
+  double neutral_rudder = 0;       ///< [rad]
+  double rudder_rate = 0;          ///< steering.rate [rad/s]
+};
+/// The turn rate of `ship`; unknown (0) when the ship is not directionally stable (C <= 0),
+/// when the slope or the neutral angle is not finite.
+TurnRate linear_turn_rate(const ShipData& ship);
+
+/// The safety factor on the linear yaw rate, and the largest rudder angle it is taken at
+/// (the linear range): measured turns of the MARINER take at most 2.1 times the linear time
+/// at 5 deg (speed loss and nonlinear damping), and are faster at larger angles.
+inline constexpr double kTurnRateSafetyFactor = 4;
+inline constexpr double kLinearRudderLimit = 0.08726646259971647;  // 5 deg [rad]
+
+/// How long a turn ordered to `command` [rad] can take to change heading by `heading_change`
+/// [rad], at most `time_limit` [s]: the rudder's travel, then the heading change at the
+/// linear yaw rate of min(|command|, 5 deg) less the neutral angle, divided by the safety
+/// factor. The time limit when the rate is unknown or that rudder does not turn the ship.
+double turn_duration_bound(double command, double heading_change, double time_limit, const TurnRate& rate);
+
+/// The bound of one prediction: `spec` run with `options`, for a ship that turns at `rate`
+/// (linear_turn_rate; the default bounds every turn by its time limit).
+WorkEstimate estimate_work(const PredictionSpec& spec, const PredictionOptions& options, const TurnRate& rate = {});
 
 /// Bytes a written history takes per sample: a CSV row, a results.json row (as dumped with
 /// an indent of 2), and a results.json row as built in memory. One place, so that a change

@@ -253,13 +253,16 @@ void OutputDirectory::commit() {
   write_file_atomically(staging_ / kOutputManifest, manifest.str());
   entries.push_back(std::string(kOutputManifest));
 
-  const DeferredSignals defer;  // from here on an interrupt waits for the set to be in place
   // Every file, then every directory deepest first, then the staging directory itself.
+  // Interruptible (it can take seconds for a large set): the target is untouched until the
+  // swap below, and the next run removes the staging directory.
   for (const auto& e : entries)
     if (e.back() != '/' && !sync_path(staging_ / e, false)) fail("cannot force " + e + " to disk", errno);
   for (auto it = entries.rbegin(); it != entries.rend(); ++it)
     if (it->back() == '/' && !sync_path(staging_ / *it, true)) fail("cannot force " + *it + " to disk", errno);
   if (!sync_path(staging_, true)) fail("cannot force " + staging_.string() + " to disk", errno);
+
+  const DeferredSignals defer;  // from here on an interrupt waits for the set to be in place
 
   const std::string staged = staging_.filename().string();
   struct stat st {};

@@ -227,7 +227,8 @@ std::vector<GridAxis> read_grid(Problems& P, const toml::table& root, const toml
 
 }  // namespace
 
-Study parse_study(std::string_view text, const std::string& name, const std::filesystem::path& directory) {
+Study parse_study(std::string_view text, const std::string& name, const std::filesystem::path& directory,
+                  const StudyLoadObserver& observer) {
   Problems P(name);
   toml::table root;
   try {
@@ -318,8 +319,16 @@ Study parse_study(std::string_view text, const std::string& name, const std::fil
 
   // Every case, validated before any runs.
   std::vector<InputProblem> problems;
+  std::size_t total_cases = 0;  // known before the cases are built (below)
+  auto built = [&] {  // the observer's calls after each case
+    if (study.cases.size() == 1 && observer.first_case && problems.empty() && !P.any() &&
+        study.cases.front().invalid.empty())
+      observer.first_case(study, total_cases);
+    if (observer.progress) observer.progress(study.cases.size(), total_cases);
+  };
   auto add_case = [&](const std::string& cname, CaseRole role, const std::vector<Override>& ov) {
     study.cases.push_back(build_case(c, study.cases.size(), cname, role, ov, problems));
+    built();
   };
   // The points: named cases, grid points, or both crossed (row-major: the first axis
   // varies slowest).
@@ -399,6 +408,7 @@ Study parse_study(std::string_view text, const std::string& name, const std::fil
           break;
         }
     P.throw_if_any();
+    total_cases = static_cast<std::size_t>(total);
     auto sampled_override = [&](const Sampled& s, double v) {
       if (s.unit.empty()) return make_override(s.key, s.path, toml::value<double>(v), s.line);
       return make_override(s.key, s.path, toml::value<std::string>(fmt::format("{} {}", v, s.unit)), s.line);
@@ -436,11 +446,14 @@ Study parse_study(std::string_view text, const std::string& name, const std::fil
           why.pop_back();
           study.cases.back().invalid = why;
         }
+        built();
       }
     }
   } else if (points_list.empty()) {
+    total_cases = 1;
     add_case("base", CaseRole::Base, {});
   } else {
+    total_cases = points_list.size();
     for (const Point& pt : points_list) add_case(pt.name, pt.role, pt.overrides);
   }
   if (P.any() || !problems.empty()) {
@@ -451,12 +464,12 @@ Study parse_study(std::string_view text, const std::string& name, const std::fil
   return study;
 }
 
-Study load_study_file(const std::filesystem::path& path) {
+Study load_study_file(const std::filesystem::path& path, const StudyLoadObserver& observer) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError({{path.string(), 0, "", "cannot open the study file (does it exist and is it readable?)"}});
   std::ostringstream text;
   text << in.rdbuf();
-  return parse_study(text.str(), path.string(), path.parent_path());
+  return parse_study(text.str(), path.string(), path.parent_path(), observer);
 }
 
 }  // namespace shipman

@@ -12,7 +12,7 @@ before=$(cd "$dir" && ls -A | sort && cat report.txt results.json | md5sum)
 
 # A long run (tiny steps) with other outputs, interrupted while it computes. Job control
 # on, or bash starts the background job with SIGINT ignored. Its histories could take up
-# to 8.5 GB (docs/cli.md#work-and-memory-bounds; it uses far less): the limit is raised.
+# to 2.3 GB (docs/cli.md#work-and-memory-bounds; it uses far less): the limit is raised all the same.
 set -m
 SHIPMAN_MEMORY_LIMIT_GB=16 "$exe" predict "$ship" --max-step 0.01 --no-spiral --no-reverse-spiral -q -o "$dir" &
 pid=$!

@@ -15,6 +15,7 @@
 #include "shipman/study/results.hpp"
 #include "shipman/model/validate.hpp"
 #include "shipman/study/study.hpp"
+#include "shipman/study/study_work.hpp"
 
 namespace shipman {
 namespace {
@@ -138,6 +139,71 @@ values = [73.1, 92.7]
   EXPECT_EQ(s.kind, "cases x grid");
   EXPECT_EQ(s.cases[3].name, "diesel: NRDOT=92.7");
   EXPECT_EQ(s.cases[3].ship.propulsion->plant.torque_exponent, 0);
+}
+
+// Issue 11 item 4: the bounds are checked from the first case, before the others are built.
+TEST(StudyFile, ObserverSeesTheFirstCaseAndTheCountBeforeTheOthers) {
+  const std::string text = R"([study]
+title = "t"
+base = "mariner.toml"
+[monte_carlo]
+count = 50
+seed = 7
+[[monte_carlo.parameter]]
+key = "coefficients.NR"
+distribution = "normal"
+sd_percent = 5
+)";
+  std::size_t first_calls = 0, seen_total = 0, last_built = 0, progress_calls = 0;
+  StudyLoadObserver observer;
+  observer.first_case = [&](const Study& so_far, std::size_t total) {
+    ++first_calls;
+    seen_total = total;
+    EXPECT_EQ(so_far.cases.size(), 1u);
+    EXPECT_EQ(so_far.cases.front().role, CaseRole::Nominal);
+  };
+  observer.progress = [&](std::size_t built, std::size_t total) {
+    ++progress_calls;
+    EXPECT_EQ(built, last_built + 1);
+    EXPECT_EQ(total, 51u);
+    last_built = built;
+  };
+  const Study s = parse_study(text, "t.toml", kShips, observer);
+  EXPECT_EQ(first_calls, 1u);
+  EXPECT_EQ(seen_total, 51u);
+  EXPECT_EQ(progress_calls, 51u);
+  EXPECT_EQ(s.cases.size(), 51u);
+  // A refusal from the first case stops the building there.
+  StudyLoadObserver refuse;
+  std::size_t built_before_refusal = 0;
+  refuse.progress = [&](std::size_t built, std::size_t) { built_before_refusal = built; };
+  refuse.first_case = [](const Study&, std::size_t) { throw InputError({{"", 0, "--jobs", "too much"}}); };
+  EXPECT_THROW(parse_study(text, "t.toml", kShips, refuse), InputError);
+  EXPECT_EQ(built_before_refusal, 0u);  // first_case runs before the first progress call
+}
+
+TEST(StudyWork, EarlyEstimateTakesEveryCaseAsTheFirst) {
+  const Study s = study_from(R"(
+[monte_carlo]
+count = 20
+seed = 7
+[[monte_carlo.parameter]]
+key = "coefficients.NR"
+distribution = "normal"
+sd_percent = 5
+)");
+  for (unsigned shard = 0; shard < 3; ++shard) {
+    StudyRunOptions o;
+    o.jobs = 2;
+    o.shard_index = shard;
+    o.shard_count = 3;
+    const StudyWork full = estimate_study_work(s, o);
+    const StudyWork early = estimate_study_work(s.cases.front(), s.cases.size(), s.output, o);
+    EXPECT_EQ(early.cases, full.cases);
+    EXPECT_LE(early.memory_bytes, full.memory_bytes * (1 + 1e-12));  // what it refuses, the full check refuses
+    EXPECT_GT(early.memory_bytes, 0.5 * full.memory_bytes);
+    EXPECT_NEAR(early.output_bytes / full.output_bytes, 1, 0.1);
+  }
 }
 
 TEST(StudyFile, MonteCarloExpandsPatternsAndLeavesZerosOut) {

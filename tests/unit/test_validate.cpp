@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 #include "../support/reference.hpp"
 #include "shipman/core/errors.hpp"
@@ -198,4 +199,43 @@ TEST(WorkEstimate, RefusesWhatCannotFitAndSaysWhy) {
   PredictionSpec many;
   many.pull_out_rudders.assign(1000000, units::rad(20.0));
   EXPECT_NE(work_problem(estimate_work(many, PredictionOptions{}), PredictionOptions{}.memory_limit_bytes), "");
+}
+
+// Item 4: a turn's bound from the ship's linear yaw rate, never below the real turn.
+TEST(WorkEstimate, TurnBoundCoversEveryRealTurnOfBothMariners) {
+  for (const std::string& path : std::vector<std::string>{test::mariner_path(), std::string(SHIPMAN_SOURCE_DIR) + "/data/ships/mariner-hy5.toml"}) {
+    const ShipData ship = load_ship_file(path).ship;
+    const TurnRate rate = linear_turn_rate(ship);
+    ASSERT_GT(rate.yaw_rate_per_rudder, 0) << path;
+    const PredictionSpec spec = standard_1965_spec();
+    for (const PredictionOptions& o : {PredictionOptions{}, classic_1965_options()}) {
+      const Prediction p = predict(ship, spec, o);
+      for (const TurningResult& t : p.turning_parameters) {
+        ASSERT_EQ(t.run.result.outcome, Outcome::Completed);
+        const double bound = turn_duration_bound(t.run.command, spec.turning_heading_change, spec.turning_time_limit, rate);
+        EXPECT_GE(bound, t.run.result.t) << path << " at " << units::deg(t.run.command) << " deg";
+        EXPECT_LT(bound, 0.25 * spec.turning_time_limit) << "the bound should be tighter than the limit";
+      }
+    }
+  }
+}
+
+TEST(WorkEstimate, TurnBoundFallsBackToTheTimeLimit) {
+  TurnRate rate{0.18, units::rad(1.2), units::rad(2.33)};
+  // A rudder inside the neutral angle does not turn the ship: the time limit.
+  EXPECT_DOUBLE_EQ(turn_duration_bound(units::rad(1.0), units::rad(450.0), 20000, rate), 20000);
+  // A rudder rate of 1e-300 rad/s never brings the rudder over: the time limit.
+  TurnRate slow = rate;
+  slow.rudder_rate = 1e-300;
+  EXPECT_DOUBLE_EQ(turn_duration_bound(units::rad(35.0), units::rad(450.0), 20000, slow), 20000);
+  // Unknown rate (an unstable ship): the time limit.
+  EXPECT_DOUBLE_EQ(turn_duration_bound(units::rad(35.0), units::rad(450.0), 20000, TurnRate{}), 20000);
+  // Beyond 5 deg the bound is the one of 5 deg, plus the rudder's travel.
+  const double at5 = turn_duration_bound(units::rad(5.0), units::rad(450.0), 20000, rate);
+  const double at35 = turn_duration_bound(units::rad(35.0), units::rad(450.0), 20000, rate);
+  EXPECT_NEAR(at35 - at5, units::rad(30.0) / rate.rudder_rate, 1e-9);
+  // An unstable ship has no linear rate.
+  ShipData ship = mariner();
+  ship.coefficients[Coef::NR] = -ship.coefficients[Coef::NR];
+  EXPECT_EQ(linear_turn_rate(ship).yaw_rate_per_rudder, 0);
 }

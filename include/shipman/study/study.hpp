@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <random>
 #include <string>
@@ -91,13 +92,25 @@ struct Study {
   std::string base_sha256;       ///< SHA-256 of the base ship file's bytes
 };
 
+/// What the loader reports while it builds the cases, which can take minutes for a large
+/// Monte-Carlo (docs/study.md section 9).
+struct StudyLoadObserver {
+  /// Called once, when the first case is built and valid, with the study so far (its
+  /// settings and that case) and the number of cases it will have: the bounds can be
+  /// checked from it before the others are built. May throw (InputError) to refuse.
+  std::function<void(const Study& so_far, std::size_t total_cases)> first_case;
+  /// Called after each case is built: how many are, of how many.
+  std::function<void(std::size_t built, std::size_t total_cases)> progress;
+};
+
 /// Reads and validates a study file and builds every case. Throws InputError listing every
 /// problem (file, line, key, message, nearest known key for a misspelt one); nothing runs.
-Study load_study_file(const std::filesystem::path& path);
+Study load_study_file(const std::filesystem::path& path, const StudyLoadObserver& observer = {});
 
 /// The same from text; `name` is used in messages, relative paths (the base ship file)
 /// are resolved against `directory`.
-Study parse_study(std::string_view text, const std::string& name, const std::filesystem::path& directory);
+Study parse_study(std::string_view text, const std::string& name, const std::filesystem::path& directory,
+                  const StudyLoadObserver& observer = {});
 
 /// The random number stream of Monte-Carlo case `index` under `seed`: std::mt19937_64
 /// (whose output the C++ standard fixes) seeded with splitmix64(seed + splitmix64(index)),

@@ -23,4 +23,10 @@ struct StudyWork {
 /// are kept for the overlay plots).
 StudyWork estimate_study_work(const Study& study, const StudyRunOptions& options);
 
+/// The same before the cases are built (StudyLoadObserver::first_case): every one of the
+/// `total_cases` taken as `first`. The memory is a lower bound of the full estimate's
+/// (the largest case is at least the first), so a study it refuses the full one refuses too.
+StudyWork estimate_study_work(const StudyCase& first, std::size_t total_cases, const StudyOutputSettings& output,
+                              const StudyRunOptions& options);
+
 }  // namespace shipman
