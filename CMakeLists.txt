@@ -93,6 +93,7 @@ set(SHIPMAN_ENGINE_SOURCES
   src/study/study_options.cpp
   src/study/study_cases.cpp
   src/study/monte_carlo.cpp
+  src/study/case_overlays.cpp
   src/study/study_run.cpp
   src/study/metrics.cpp
   src/study/study_summary.cpp

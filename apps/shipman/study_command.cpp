@@ -207,9 +207,10 @@ StudyCommands::StudyCommands(CLI::App& app) {
       "Each DIR is the output of `shipman study ... --shard I/N` (its study.json). The merge checks\n"
       "that they come from the same study and together hold every case once, then writes\n"
       "study.json, summary.csv, report.txt and statistics.csv (Monte-Carlo) to OUT: the same files\n"
-      "as a single run, and report.html with the plots of the measures against the inputs and the\n"
-      "Monte-Carlo histograms (the overlays need the trajectories: a single run draws them).\n"
-      "Each case's results.json stays in its shard's DIR/cases/ (study.json names it).");
+      "as a single run, and report.html with its plots: the measures against the inputs, the\n"
+      "Monte-Carlo histograms, and the overlays, read from each case's results.json in its shard\n"
+      "(turning circles and zig-zags need the study's [output] histories = true; else stderr says\n"
+      "they are not drawn). Each case's results.json stays in DIR/cases/ (study.json names it).");
   merge_->add_option("dirs", merge_dirs_, "Output directories of the shards")->required()->check(CLI::ExistingDirectory);
   merge_->add_option("-o,--output", merge_output_,
                      "Directory for the merged summary; replaced as a whole (not one of the DIRs)")->required();
@@ -292,7 +293,11 @@ int StudyCommands::run_study() const {
 }
 
 int StudyCommands::run_merge() const {
+  const std::vector<std::string> formats = no_plots_ ? std::vector<std::string>{}
+                                           : plots_.empty() ? std::vector<std::string>{"svg", "png", "pdf"}
+                                                            : split_formats(plots_);
   std::vector<std::pair<std::string, StudyResults>> shards;
+  std::size_t without_histories = 0;  // said once, for all the shards
   for (const auto& dir : merge_dirs_) {
     const std::string path = (std::filesystem::path(dir) / "study.json").string();
     std::ifstream in(path, std::ios::binary);
@@ -304,6 +309,8 @@ int StudyCommands::run_merge() const {
       throw InputError({{path, 0, "", std::string("not valid JSON: ") + e.what()}});
     }
     StudyResults shard = study_results_from_json(j, path);
+    // The overlays are drawn from each case's results.json, as a single run draws them.
+    if (!formats.empty()) without_histories += read_case_overlays(shard, dir);
     // Each case's results.json stays in its shard: name it relative to the merged output.
     std::error_code ec;
     const auto to_shard = std::filesystem::proximate(std::filesystem::absolute(dir), std::filesystem::absolute(merge_output_), ec);
@@ -319,9 +326,6 @@ int StudyCommands::run_merge() const {
       throw OutputError(fmt::format("cannot write {}: it is one of the shard directories being merged; the merged set "
                                     "replaces its output directory whole, so give another one",
                                     merge_output_));
-  const std::vector<std::string> formats = no_plots_ ? std::vector<std::string>{}
-                                           : plots_.empty() ? std::vector<std::string>{"svg", "png", "pdf"}
-                                                            : split_formats(plots_);
   OutputDirectory out(merge_output_, "merge");  // one set, replacing OUT whole (docs/faults.md)
   std::vector<std::filesystem::path> written;
   StudyPlots plots = staged(out, [&] {
@@ -330,6 +334,7 @@ int StudyCommands::run_merge() const {
   });
   out.commit();
   plots.problem = out.name_in_message(plots.problem);
+  if (without_histories) std::cerr << "shipman: warning: " << missing_histories_note(without_histories) << "\n";
   print_plots(plots, quiet_);
   if (!quiet_) {
     std::cerr << fmt::format("shipman: merged {} cases from {} director{} into", merged.cases.size(), shards.size(),

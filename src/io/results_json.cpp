@@ -174,6 +174,7 @@ ordered_json results_json(const Prediction& p) {
   {
     ordered_json s;
     s["length_between_perpendiculars_m"] = number(p.ship.particulars.length_between_perpendiculars);
+    s["beam_m"] = number(p.ship.particulars.beam);
     s["approach_speed_m_s"] = number(p.ship.approach_speed);
     s["approach_speed_kn"] = number(p.ship.approach_speed / units::kKnot);
     s["rudder_rate_deg_s"] = given_degrees(p.ship.steering.rate);

@@ -117,6 +117,7 @@ StudyResults run_study(const Study& study, const StudyRunOptions& options) {
   out.sample_count = study.sample_count;
   out.sampling = study.sampling;
   out.histograms = study.output.histograms;
+  out.overlay_limit = study.output.overlay_limit;
   out.total_cases = study.cases.size();
   const unsigned count = std::max(1u, options.shard_count);
   if (options.shard_index >= count)

@@ -469,6 +469,7 @@ nlohmann::ordered_json study_json(const StudyResults& r) {
   j["sample_count"] = r.sample_count;
   j["sampling"] = r.sampling;
   j["histograms"] = r.histograms;
+  j["overlay_limit"] = r.overlay_limit;
   j["total_cases"] = r.total_cases;
   j["shard"] = {{"index", r.shard_index}, {"count", r.shard_count}};
   nlohmann::ordered_json cases = nlohmann::ordered_json::array();
@@ -532,6 +533,7 @@ StudyResults study_results_from_json(const nlohmann::ordered_json& j, const std:
     r.sample_count = j.at("sample_count").get<std::size_t>();
     r.sampling = j.at("sampling").get<std::vector<std::string>>();
     r.histograms = j.at("histograms").get<std::vector<std::string>>();
+    r.overlay_limit = j.value("overlay_limit", r.overlay_limit);
     r.total_cases = j.at("total_cases").get<std::size_t>();
     r.shard_index = j.at("shard").at("index").get<unsigned>();
     r.shard_count = j.at("shard").at("count").get<unsigned>();

@@ -3,7 +3,8 @@
 # `shipman study` as a user runs it: --jobs 1 and --jobs 2 write identical files; three
 # shards merged give exactly the single run's summary; progress lines without a terminal;
 # no temporary file left; merging an incomplete set of shards is refused; the merge draws the
-# measures against the inputs and report.html; summary.csv holds numbers.
+# measures against the inputs, the overlays (from the cases' results.json, as the single run's)
+# and report.html; summary.csv holds numbers.
 set -u
 exe=$1; study=$2
 dir=$(mktemp -d); trap 'rm -rf "$dir"' EXIT
@@ -39,6 +40,29 @@ done
 ls "$dir/merged/plots/input_steering.rate__turn_+35_tactical_diameter_m.png" >/dev/null 2>&1 ||
   fail "the merge drew no tactical diameter against steering.rate: $(ls "$dir/merged/plots" 2>&1 | head -5)"
 grep -q 'data:image/png;base64,' "$dir/merged/report.html" || fail "report.html inlines no plot"
+# The merge draws the overlays from the cases' results.json (issue 11, item 12): this study
+# keeps no histories, so it says once which overlays are not drawn and why ...
+"$exe" merge "$dir/s2" "$dir/s0" "$dir/s1" -o "$dir/merged_nohist" -q --plots svg 2>"$dir/nohist.err" || fail "merge exited $?"
+[ "$(grep -c 'set \[output\] histories = true' "$dir/nohist.err")" -eq 1 ] ||
+  fail "the merge of a study without histories should say so once: $(cat "$dir/nohist.err")"
+ls "$dir/merged_nohist/plots/" | grep -q '^zigzag_' && fail "overlays drawn without histories"
+# ... and with histories its overlays are those of the single run: the same series, in the
+# same order and colours (the drawings are compared in study.StudyPlots.MergedShards...).
+sed -e 's/^histories = false/histories = true/' -e 's/^plots = \[\]/plots = ["svg"]/' \
+    -e "s|^base = \"|base = \"$(cd "$(dirname "$study")" && pwd)/|" "$study" >"$dir/hist.toml"
+"$exe" study "$dir/hist.toml" -o "$dir/h1" -q || fail "study with histories exited $?"
+for i in 0 1 2; do "$exe" study "$dir/hist.toml" -o "$dir/hs$i" --shard "$i/3" -q || fail "shard $i/3 exited $?"; done
+"$exe" merge "$dir/hs0" "$dir/hs1" "$dir/hs2" -o "$dir/hmerged" --plots svg -q 2>"$dir/hist.err" || fail "merge exited $?"
+[ -s "$dir/hist.err" ] && fail "the merge with histories warned: $(cat "$dir/hist.err")"
+overlays=$(cd "$dir/h1/plots" && ls | grep -v -e '^input_' -e '^histogram_')
+[ "$(printf '%s\n' "$overlays" | grep -c -e '^turning_' -e '^zigzag_' -e '^speed_')" -ge 2 ] ||
+  fail "the single run drew no overlays: $overlays"
+series() { grep -o '<series legend="[^"]*" color="[^"]*" points="[0-9]*"' "$1"; }
+for f in $overlays; do
+  [ -s "$dir/hmerged/plots/$f" ] || fail "the merge drew no $f"
+  [ "$(series "$dir/h1/plots/$f")" = "$(series "$dir/hmerged/plots/$f")" ] ||
+    fail "merged overlay $f has other series than the single run's"
+done
 # summary.csv: numbers, with the unit in the column name.
 head -1 "$dir/j1/summary.csv" | grep -q ',steering.rate_deg_per_s' || fail "no steering.rate_deg_per_s column: $(head -1 "$dir/j1/summary.csv")"
 head -1 "$dir/j1/summary.csv" | grep -q ',coefficients.YV_x1e-05' || fail "no coefficients.YV_x1e-05 column"

@@ -5,16 +5,19 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <regex>
 #include <sstream>
 #include <string>
 
 #include "shipman/report/figure.hpp"
+#include "shipman/study/results.hpp"
 #include "shipman/study/study.hpp"
 #include "shipman/study/study_plots.hpp"
 
@@ -171,6 +174,153 @@ values = ["1 deg/s", "2 deg/s", "4 deg/s"]
   EXPECT_EQ(colours[0], color_hex(scale_color(0)));
   EXPECT_EQ(colours[1], color_hex(scale_color(1.0 / 3)));
   EXPECT_EQ(colours[2], color_hex(scale_color(1)));
+}
+
+/// The study of OverlaysAreColouredByTheSweptInput with a spiral, with or without histories.
+Study overlay_study(bool histories) {
+  return parse_study(std::string(R"(
+[study]
+title = "rates"
+base = "mariner.toml"
+[maneuvers]
+turning_parameter_rudder_deg = [35]
+turning_circle_rudder_deg = [35, -20]
+imo = false
+[[maneuvers.zigzag]]
+rudder_deg = 20.0
+heading_deg = 20.0
+duration_s = 200
+[maneuvers.spiral]
+dsm_deg = [10, 2, -2, -10]
+dsmd_deg = [4, 2, 4]
+max_step_time_s = 60
+[output]
+histories = )") + (histories ? "true" : "false") + R"(
+[[grid]]
+key = "steering.rate"
+values = ["1 deg/s", "2 deg/s", "4 deg/s"]
+)",
+                     "rates.toml", kShips);
+}
+
+/// The files of dir/plots with their content, without those of the measures against the inputs.
+std::map<std::string, std::string> overlay_svgs(const fs::path& dir) {
+  std::map<std::string, std::string> out;
+  for (const auto& e : fs::directory_iterator(dir / "plots"))
+    if (e.path().extension() == ".svg" && e.path().filename().string().rfind("input_", 0) != 0)
+      out[e.path().filename().string()] = read(e.path());
+  return out;
+}
+
+/// An SVG as words and numbers, without cairo's surface ids (a count within the process).
+struct SvgToken {
+  std::string text;
+  bool number = false;
+};
+std::vector<SvgToken> svg_tokens(const std::string& svg) {
+  const std::string text = std::regex_replace(svg, std::regex("surface[0-9]+"), "surface");
+  std::vector<SvgToken> out;
+  const std::regex token(R"(-?[0-9]+(\.[0-9]+)?(e[-+]?[0-9]+)?|[^-0-9]+|-)");
+  for (std::sregex_iterator it(text.begin(), text.end(), token), end; it != end; ++it) {
+    const std::string t = it->str();
+    out.push_back({t, std::isdigit(static_cast<unsigned char>(t.back())) != 0});
+  }
+  return out;
+}
+
+/// The <plot> and <series> elements of an SVG's metadata.
+std::string svg_metadata(const std::string& svg) {
+  std::string out;
+  const std::regex element(R"re(<(plot|series) [^>]*>)re");
+  for (std::sregex_iterator it(svg.begin(), svg.end(), element), end; it != end; ++it) out += it->str() + "\n";
+  return out;
+}
+
+/// Three shards of `s` run into dir/shardI, read back as `shipman merge` does (study.json,
+/// then each case's results.json), and merged. `without` counts the cases without histories.
+StudyResults merged_shards(const Study& s, const fs::path& dir, std::size_t& without) {
+  std::vector<std::pair<std::string, StudyResults>> shards;
+  for (unsigned i : {1u, 2u, 0u}) {
+    StudyRunOptions o;
+    o.shard_index = i;
+    o.shard_count = 3;
+    o.output_dir = dir / ("shard" + std::to_string(i));
+    const StudyResults part = run_study(s, o);
+    StudyResults back = study_results_from_json(study_json(part), "study.json");
+    without += read_case_overlays(back, o.output_dir);
+    shards.emplace_back("shard" + std::to_string(i), std::move(back));
+  }
+  return merge_study_results(shards);
+}
+
+TEST(StudyPlots, MergedShardsDrawTheOverlaysOfASingleRun) {
+  TempDir dir;
+  const Study s = overlay_study(true);
+  StudyRunOptions options;
+  options.keep_predictions = true;
+  const StudyResults single = run_study(s, options);
+  ASSERT_EQ(write_study_plots(single, dir.path / "single", {"svg"}).problem, "");
+  std::size_t without = 0;
+  const StudyResults merged = merged_shards(s, dir.path, without);
+  EXPECT_EQ(without, 0u);
+  EXPECT_EQ(missing_histories_note(0), "");
+  for (const auto& c : merged.cases) ASSERT_TRUE(c.prediction) << c.name;
+  ASSERT_EQ(write_study_plots(merged, dir.path / "merged", {"svg"}).problem, "");
+
+  const auto a = overlay_svgs(dir.path / "single"), b = overlay_svgs(dir.path / "merged");
+  std::vector<std::string> names_a, names_b;
+  for (const auto& [n, t] : a) names_a.push_back(n);
+  for (const auto& [n, t] : b) names_b.push_back(n);
+  ASSERT_EQ(names_a, names_b);
+  for (const char* expected : {"turning_+35.svg", "turning_-20.svg", "zigzag_20_20_starboard.svg", "speed_turning_+35.svg",
+                               "speed_zigzag_20_20_starboard.svg", "spiral_r.svg", "spiral_LR.svg", "rpm_speed.svg"})
+    EXPECT_TRUE(a.count(expected)) << expected;
+  for (const auto& [name, svg] : a) {
+    // The same series in the same order and colours...
+    const auto series = svg_series(svg);
+    EXPECT_GE(series.size(), 3u) << name;
+    EXPECT_EQ(series, svg_series(b.at(name))) << name;
+    // ... and the same drawing: every word the same, every number to 0.05 pt on the page
+    // (or 1e-9 relative: the metadata's ranges); the tracks, headings, spiral and rpm come
+    // out the same to the last digit. The speed curves between the recorded samples use
+    // rates of u and v estimated by differences (docs/study.md section 8): for them the
+    // metadata (every series' legend, colour, points and ranges), the ranges to 1e-6.
+    const bool speed = name.rfind("speed_", 0) == 0;
+    const auto ta = svg_tokens(speed ? svg_metadata(svg) : svg), tb = svg_tokens(speed ? svg_metadata(b.at(name)) : b.at(name));
+    ASSERT_EQ(ta.size(), tb.size()) << name;
+    std::size_t differ = 0;
+    for (std::size_t k = 0; k < ta.size(); ++k) {
+      if (ta[k].number != tb[k].number || (!ta[k].number && ta[k].text != tb[k].text)) {
+        ADD_FAILURE() << name << ": \"" << ta[k].text << "\" against \"" << tb[k].text << "\"";
+        break;
+      }
+      if (!ta[k].number) continue;
+      const double x = std::stod(ta[k].text), y = std::stod(tb[k].text);
+      differ += x != y;
+      EXPECT_LE(std::abs(x - y), speed ? 1e-6 * std::abs(x) : std::max(0.05, 1e-9 * std::abs(x))) << name << " token " << k;
+    }
+    if (name.rfind("turning_", 0) == 0 || name.rfind("zigzag_", 0) == 0 || name == "spiral_r.svg" || name == "rpm_speed.svg")
+      EXPECT_EQ(differ, 0u) << name;
+  }
+}
+
+TEST(StudyPlots, MergedShardsWithoutHistoriesSayWhichOverlaysAreNotDrawn) {
+  TempDir dir;
+  std::size_t without = 0;
+  const StudyResults merged = merged_shards(overlay_study(false), dir.path, without);
+  EXPECT_EQ(without, 3u);
+  const std::string n = missing_histories_note(without);
+  EXPECT_NE(n.find("turning circles and zig-zags"), std::string::npos) << n;
+  EXPECT_NE(n.find("3 cases have no time histories"), std::string::npos) << n;
+  EXPECT_NE(n.find("set [output] histories = true"), std::string::npos) << n;
+  ASSERT_EQ(write_study_plots(merged, dir.path / "merged", {"svg"}).problem, "");
+  const auto svgs = overlay_svgs(dir.path / "merged");
+  EXPECT_TRUE(svgs.count("spiral_r.svg"));  // the spiral's points and the X fit need no history
+  EXPECT_TRUE(svgs.count("rpm_speed.svg"));
+  for (const auto& [name, svg] : svgs) {
+    EXPECT_EQ(name.rfind("turning_", 0), std::string::npos) << name;
+    EXPECT_EQ(name.find("zigzag"), std::string::npos) << name;
+  }
 }
 
 }  // namespace

@@ -74,6 +74,7 @@ struct StudyResults {
   std::size_t sample_count = 0;
   std::vector<std::string> sampling;
   std::vector<std::string> histograms;
+  std::size_t overlay_limit = 24;  ///< the study's [output] overlay_limit: overlays only up to this many cases
   std::size_t total_cases = 0;  ///< cases of the whole study
   unsigned shard_index = 0, shard_count = 1;  ///< which cases these are (1 shard: all)
   std::vector<CaseResult> cases;  ///< sorted by index
@@ -173,6 +174,35 @@ StudyResults merge_study_results(const std::vector<std::pair<std::string, StudyR
 /// files written. Throws OutputError.
 std::vector<std::filesystem::path> write_study_summary(const StudyResults& results,
                                                        const std::filesystem::path& dir);
+
+/// The samples of a results.json history (history_json: t_s, rudder_deg, advance_m,
+/// transfer_m, speed_kn, heading_deg, yaw_rate_deg_s, drift_deg) as a Trajectory: u and v
+/// from the speed and drift; the rates of the pose (psi, x0, y0) from the kinematics
+/// (pose_rates), those of u, v and r by three-point differences, since the file has none.
+Trajectory trajectory_from_history(const nlohmann::ordered_json& history);
+
+/// What the overlay plots (write_study_plots) need of one case, read back from its
+/// results.json: the ship's title, length and beam (`display` for the units), the turning
+/// circles and zig-zags with their histories and measures, the spiral's points and the
+/// X fit's rows; nothing else of the Prediction is filled. `missing_histories` when a
+/// turning circle or zig-zag had no history (the study's [output] histories = false):
+/// those are left out. Throws InputError naming `source` when it is not a results.json.
+struct CaseOverlay {
+  std::shared_ptr<const Prediction> prediction;
+  bool missing_histories = false;
+};
+CaseOverlay case_overlay_from_results_json(const nlohmann::ordered_json& results, DisplayUnits display,
+                                           const std::string& source);
+
+/// For a study of at most `overlay_limit` cases, reads the results.json of every case
+/// that wrote one (`dir` / results_file) into CaseResult::prediction (as
+/// case_overlay_from_results_json), so that write_study_plots draws the overlays of a
+/// merge as those of a single run. Returns how many cases had no histories (their
+/// turning circles and zig-zags cannot be drawn). Throws InputError when a file cannot
+/// be read.
+std::size_t read_case_overlays(StudyResults& results, const std::filesystem::path& dir);
+/// "" for 0, else which overlays are not drawn for `cases` cases without histories, and why.
+std::string missing_histories_note(std::size_t cases);
 
 // write_study_plots(): shipman/study/study_plots.hpp (the plots library).
 
