@@ -63,6 +63,12 @@ for f in $overlays; do
   [ "$(series "$dir/h1/plots/$f")" = "$(series "$dir/hmerged/plots/$f")" ] ||
     fail "merged overlay $f has other series than the single run's"
 done
+# A case's results.json that is not one: exit 1, naming the file.
+bad=$(ls -d "$dir"/hs1/cases/*/ | head -1)results.json
+printf '{"ship": 3' >"$bad"
+out=$("$exe" merge "$dir/hs0" "$dir/hs1" "$dir/hs2" -o "$dir/hbad" --plots svg -q 2>&1); code=$?
+[ "$code" -eq 1 ] || fail "merge with a broken results.json: expected exit 1, got $code"
+printf '%s\n' "$out" | grep -q "results.json: not valid JSON" || fail "broken results.json message: $out"
 # summary.csv: numbers, with the unit in the column name.
 head -1 "$dir/j1/summary.csv" | grep -q ',steering.rate_deg_per_s' || fail "no steering.rate_deg_per_s column: $(head -1 "$dir/j1/summary.csv")"
 head -1 "$dir/j1/summary.csv" | grep -q ',coefficients.YV_x1e-05' || fail "no coefficients.YV_x1e-05 column"
