@@ -53,7 +53,8 @@ sed -e 's/^histories = false/histories = true/' -e 's/^plots = \[\]/plots = ["sv
 "$exe" study "$dir/hist.toml" -o "$dir/h1" -q || fail "study with histories exited $?"
 for i in 0 1 2; do "$exe" study "$dir/hist.toml" -o "$dir/hs$i" --shard "$i/3" -q || fail "shard $i/3 exited $?"; done
 "$exe" merge "$dir/hs0" "$dir/hs1" "$dir/hs2" -o "$dir/hmerged" --plots svg -q 2>"$dir/hist.err" || fail "merge exited $?"
-[ -s "$dir/hist.err" ] && fail "the merge with histories warned: $(cat "$dir/hist.err")"
+# (only shipman's own lines: a sanitizer's leak summary also goes to stderr)
+grep -q '^shipman:' "$dir/hist.err" && fail "the merge with histories warned: $(cat "$dir/hist.err")"
 overlays=$(cd "$dir/h1/plots" && ls | grep -v -e '^input_' -e '^histogram_')
 [ "$(printf '%s\n' "$overlays" | grep -c -e '^turning_' -e '^zigzag_' -e '^speed_')" -ge 2 ] ||
   fail "the single run drew no overlays: $overlays"
