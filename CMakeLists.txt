@@ -12,6 +12,16 @@ if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYP
 endif()
 
 string(COMPARE EQUAL "${CMAKE_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}" SHIPMAN_IS_TOP_LEVEL)
+# Debian's ccache, when installed (setup.sh installs it), so that a second build of the same
+# sources (CI's clone with nothing beside it, the sanitizer build's unchanged files) is a
+# cache hit. SHIPMAN_CCACHE=OFF builds without it.
+option(SHIPMAN_CCACHE "Compile through ccache when it is installed" ON)
+if(SHIPMAN_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  find_program(SHIPMAN_CCACHE_PROGRAM ccache)
+  if(SHIPMAN_CCACHE_PROGRAM)
+    set(CMAKE_CXX_COMPILER_LAUNCHER "${SHIPMAN_CCACHE_PROGRAM}")
+  endif()
+endif()
 option(SHIPMAN_BUILD_TESTS "Build the shipman test suite" ${SHIPMAN_IS_TOP_LEVEL})
 option(SHIPMAN_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
 option(SHIPMAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)

@@ -5,7 +5,7 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 BUILD_DIR=${BUILD_DIR:-build}
-packages=(g++ cmake ninja-build pkg-config libtomlplusplus-dev libcli11-dev libfmt-dev
+packages=(g++ ccache cmake ninja-build pkg-config libtomlplusplus-dev libcli11-dev libfmt-dev
           nlohmann-json3-dev nettle-dev libeigen3-dev libboost-dev libgtest-dev libbenchmark-dev python3
           pybind11-dev python3-dev python3-numpy python3-scipy python3-pandas python3-matplotlib python3-pytest
           python3-setuptools python3-wheel python3-pip python3-venv
