@@ -98,6 +98,7 @@ set(SHIPMAN_ENGINE_SOURCES
   src/integrate/dopri5.cpp
   src/maneuver/rudder.cpp
   src/maneuver/simulator.cpp
+  src/maneuver/hull_dynamics.cpp
   src/maneuver/maneuvers.cpp
   src/analysis/stability.cpp
   src/analysis/trajectory_analysis.cpp

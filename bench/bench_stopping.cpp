@@ -48,7 +48,7 @@ void BM_CrashStopMariner(benchmark::State& state) {
   std::size_t samples = 0;
   for (auto _ : state) {
     const CrashStopRun run = run_crash_stop(ctx, *m.file.ship.stopping);
-    samples = run.samples.size();
+    samples = run.trajectory.size();
     benchmark::DoNotOptimize(run.measures.track_reach);
   }
   state.counters["samples"] = static_cast<double>(samples);

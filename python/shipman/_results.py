@@ -172,13 +172,14 @@ class CrashStopHistory(_Columns):
     Arrays are views of the library's samples (no copy), SI units and radians:
     ``t_s``, ``u_m_s``, ``v_m_s``, ``r_rad_s``, ``psi_rad``, ``x0_m``, ``y0_m``,
     ``track_m`` (distance run along the track), ``revolutions_rev_s``, ``rudder_rad``,
+    ``rudder_rate_rad_s`` (the steering gear's, as in every history),
     ``thrust_N``, ``torque_N_m`` (of one propeller), ``engine_torque_N_m``,
     ``resistance_N``, ``blend`` (weight of the manoeuvring model, 0..1),
     ``pitch_angle_rad`` (beta); ``engine_phase`` is a list of names (reversing, coasting,
     braking, starting, astern)."""
 
     _SI = ("t_s", "u_m_s", "v_m_s", "r_rad_s", "psi_rad", "x0_m", "y0_m", "track_m", "revolutions_rev_s",
-           "rudder_rad", "thrust_N", "torque_N_m", "engine_torque_N_m", "resistance_N", "blend",
+           "rudder_rad", "rudder_rate_rad_s", "thrust_N", "torque_N_m", "engine_torque_N_m", "resistance_N", "blend",
            "pitch_angle_rad")
 
     def __init__(self, columns: dict):

@@ -73,6 +73,19 @@ class Columns {
   py::capsule base_;
 };
 
+/// A read-only NumPy view of column `c` of `values`, `width` doubles a row (a trajectory's
+/// further columns), whose base keeps `owner` alive.
+py::array_t<double> strided_view(const PredictionPtr& owner, const std::vector<double>& values, std::size_t c,
+                                 std::size_t width) {
+  const std::size_t rows = width ? values.size() / width : 0;
+  if (rows == 0) return py::array_t<double>(0);
+  py::capsule base(new std::shared_ptr<const void>(owner),
+                   [](void* p) { delete static_cast<std::shared_ptr<const void>*>(p); });
+  py::array_t<double> a({rows}, {width * sizeof(double)}, values.data() + c, base);
+  a.attr("setflags")(py::arg("write") = false);
+  return a;
+}
+
 /// The samples of `trajectory` as columns [SI units, radians], each a read-only NumPy view
 /// of the samples (stride sizeof(Sample)) whose base keeps `owner` alive.
 py::dict history(const PredictionPtr& owner, const Trajectory& trajectory) {
@@ -149,32 +162,19 @@ py::dict pull_out_dict(const PullOutResult& r) {
   return o;
 }
 
-/// The crash stop's samples as columns [SI, radians], read-only NumPy views as history()
-/// makes them; the engine phase as a list of names.
+/// The crash stop's trajectory as columns [SI, radians]: the six states and the rudder as
+/// history() makes them, then each further column of the trajectory (revolutions, track,
+/// forces) by its name, all read-only NumPy views; the engine phase as a list of names.
 py::dict crash_stop_history(const PredictionPtr& owner, const CrashStopRun& run) {
-  const auto& samples = run.samples;
-  const Columns<CrashStopSample> column(owner, samples);
-  constexpr std::size_t x = offsetof(CrashStopSample, x), f = offsetof(CrashStopSample, forces);
-  auto state = [&](std::size_t i) { return column(x + i * sizeof(double)); };
-  py::dict h;
-  h["t_s"] = column(offsetof(CrashStopSample, t));
-  h["u_m_s"] = state(kStopU);
-  h["v_m_s"] = state(kStopV);
-  h["r_rad_s"] = state(kStopR);
-  h["psi_rad"] = state(kStopPsi);
-  h["x0_m"] = state(kStopX0);
-  h["y0_m"] = state(kStopY0);
-  h["revolutions_rev_s"] = state(kStopN);
-  h["track_m"] = state(kStopTrack);
-  h["rudder_rad"] = column(offsetof(CrashStopSample, rudder));
-  h["thrust_N"] = column(f + offsetof(StoppingForces, thrust));
-  h["torque_N_m"] = column(f + offsetof(StoppingForces, torque));
-  h["engine_torque_N_m"] = column(f + offsetof(StoppingForces, engine_torque));
-  h["resistance_N"] = column(f + offsetof(StoppingForces, resistance));
-  h["blend"] = column(f + offsetof(StoppingForces, blend));
-  h["pitch_angle_rad"] = column(f + offsetof(StoppingForces, pitch_angle));
+  const Trajectory& tr = run.trajectory;
+  py::dict h = history(owner, tr);
+  const std::size_t width = tr.columns().size();
+  for (std::size_t c = 0; c < width; ++c) {
+    if (c == kColumnEnginePhase) continue;
+    h[py::str(std::string(tr.columns()[c].key))] = strided_view(owner, tr.column_values(), c, width);
+  }
   py::list phases;
-  for (const CrashStopSample& s : samples) phases.append(std::string(engine_phase_name(s.phase)));
+  for (std::size_t i = 0; i < tr.size(); ++i) phases.append(std::string(engine_phase_name(engine_phase_at(tr, i))));
   h["engine_phase"] = phases;
   return h;
 }

@@ -10,25 +10,26 @@
 namespace shipman {
 namespace {
 
-CrashStopRow row_of(const CrashStopSample& s) {
+CrashStopRow row_of(const Trajectory& tr, std::size_t i) {
+  const Sample& s = tr[i];
   CrashStopRow r;
   r.t = s.t;
-  r.u = s.x[kStopU];
-  r.v = s.x[kStopV];
-  r.r = s.x[kStopR];
-  r.heading = s.x[kStopPsi];
-  r.advance = s.x[kStopX0];
-  r.transfer = s.x[kStopY0];
-  r.track = s.x[kStopTrack];
-  r.revolutions = s.x[kStopN];
+  r.u = s.x.u;
+  r.v = s.x.v;
+  r.r = s.x.r;
+  r.heading = s.x.psi;
+  r.advance = s.x.x0;
+  r.transfer = s.x.y0;
+  r.track = tr.column(i, kColumnTrack);
+  r.revolutions = tr.column(i, kColumnRevolutions);
   r.rudder = s.rudder;
-  r.thrust = s.forces.thrust;
-  r.torque = s.forces.torque;
-  r.engine_torque = s.forces.engine_torque;
+  r.thrust = tr.column(i, kColumnThrust);
+  r.torque = tr.column(i, kColumnTorque);
+  r.engine_torque = tr.column(i, kColumnEngineTorque);
   r.power = 2 * std::numbers::pi * r.revolutions * r.torque;
-  r.resistance = s.forces.resistance;
-  r.blend = s.forces.blend;
-  r.phase = engine_phase_name(s.phase);
+  r.resistance = tr.column(i, kColumnResistance);
+  r.blend = tr.column(i, kColumnBlend);
+  r.phase = engine_phase_name(engine_phase_at(tr, i));
   return r;
 }
 
@@ -59,27 +60,28 @@ CrashStopRow between(const CrashStopRow& a, const CrashStopRow& b, double w) {
 
 std::vector<CrashStopRow> crash_stop_rows(const CrashStopRun& run, double interval) {
   std::vector<CrashStopRow> rows;
-  if (run.samples.empty()) return rows;
+  const Trajectory& tr = run.trajectory;
+  if (tr.empty()) return rows;
   if (!(interval > 0)) {
-    rows.reserve(run.samples.size());
-    for (const CrashStopSample& s : run.samples) rows.push_back(row_of(s));
+    rows.reserve(tr.size());
+    for (std::size_t i = 0; i < tr.size(); ++i) rows.push_back(row_of(tr, i));
     return rows;
   }
-  const double t0 = run.samples.front().t, t_end = run.samples.back().t;
-  std::size_t k = 0;  // samples[k].t <= t < samples[k + 1].t
+  const double t0 = tr.front().t, t_end = tr.back().t;
+  std::size_t k = 0;  // tr[k].t <= t < tr[k + 1].t
   for (int i = 0;; ++i) {
     const double t = t0 + i * interval;
     if (t >= t_end - 1e-9) break;
-    while (k + 1 < run.samples.size() && run.samples[k + 1].t <= t) ++k;
-    const CrashStopRow a = row_of(run.samples[k]);
-    if (k + 1 >= run.samples.size() || run.samples[k].t == t) {
+    while (k + 1 < tr.size() && tr[k + 1].t <= t) ++k;
+    const CrashStopRow a = row_of(tr, k);
+    if (k + 1 >= tr.size() || tr[k].t == t) {
       rows.push_back(a);
       continue;
     }
-    const CrashStopRow b = row_of(run.samples[k + 1]);
+    const CrashStopRow b = row_of(tr, k + 1);
     rows.push_back(between(a, b, (t - a.t) / (b.t - a.t)));
   }
-  rows.push_back(row_of(run.samples.back()));
+  rows.push_back(row_of(tr, tr.size() - 1));
   return rows;
 }
 

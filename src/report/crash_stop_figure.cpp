@@ -51,14 +51,14 @@ PlotLine series_line(std::string legend, int color, int style) {
 }  // namespace
 
 std::vector<Figure> crash_stop_figures(const CrashStopRun& run, const PlotSettings& settings, const std::string& what) {
-  if (run.samples.size() < 2) throw std::invalid_argument("crash_stop_figures: fewer than two samples");
+  if (run.trajectory.size() < 2) throw std::invalid_argument("crash_stop_figures: fewer than two samples");
   if (!(settings.length > 0)) throw std::invalid_argument("crash_stop_figures: PlotSettings::length must be > 0");
   const DisplayUnit& lu = display_units(settings.units).length;
   const DisplayUnitSet du = display_units(settings.units);
   const CrashStopMeasures& m = run.measures;
   const double L = settings.length;
   const int dd = distance_decimals(L / lu.si);
-  const double dt = std::max(run.time_step, (run.samples.back().t - run.samples.front().t) / 2000);
+  const double dt = std::max(run.time_step, (run.trajectory.back().t - run.trajectory.front().t) / 2000);
   const std::vector<CrashStopRow> rows = crash_stop_rows(run, dt);
   std::vector<Figure> out;
 

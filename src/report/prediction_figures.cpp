@@ -122,7 +122,7 @@ std::vector<Figure> prediction_figures(const Prediction& p) {
       pull.push_back({"from " + rudder_name(r.run.rudder) + (r.run.result.ok() ? "" : " (FAILED)"), r.run.trajectory,
                       r.run.t_release});
   if (!pull.empty()) figures.push_back(pull_out_figure(pull, settings));
-  if (p.crash_stop && p.crash_stop->samples.size() >= 2 && p.ship.stopping)
+  if (p.crash_stop && p.crash_stop->trajectory.size() >= 2 && p.ship.stopping)
     for (Figure& f : crash_stop_figures(*p.crash_stop, settings,
                                         fmt::format("full astern from {:.1f} kn, rudder {:g}°",
                                                     p.ship.approach_speed / units::kKnot, deg(p.ship.stopping->rudder))))

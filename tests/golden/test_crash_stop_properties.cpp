@@ -18,6 +18,7 @@
 #include "b_series_polynomials.hpp"
 #include "shipman/io/propeller_library.hpp"
 #include "shipman/io/ship_file.hpp"
+#include "shipman/maneuver/rudder.hpp"
 #include "shipman/model/hull_model.hpp"
 #include "shipman/prediction.hpp"
 #include "shipman/stopping/crash_stop.hpp"
@@ -196,10 +197,11 @@ TEST(CrashStopProperties, DieselPhasesFollowInOrderAndTheShaftReversesAfterTheBr
   const double n0 = run.measures.approach_revolutions;
   std::vector<EnginePhase> order;
   std::vector<double> starts;
-  for (const auto& s : run.samples)
-    if (order.empty() || s.phase != order.back()) {
-      order.push_back(s.phase);
-      starts.push_back(s.t);
+  const Trajectory& tr = run.trajectory;
+  for (std::size_t i = 0; i < tr.size(); ++i)
+    if (order.empty() || engine_phase_at(tr, i) != order.back()) {
+      order.push_back(engine_phase_at(tr, i));
+      starts.push_back(tr[i].t);
     }
   const std::vector<EnginePhase> expected{EnginePhase::Reversing, EnginePhase::Coasting, EnginePhase::Braking,
                                           EnginePhase::Starting, EnginePhase::Astern};
@@ -209,19 +211,20 @@ TEST(CrashStopProperties, DieselPhasesFollowInOrderAndTheShaftReversesAfterTheBr
               run.measures.time_to_stop);
   EXPECT_NEAR(starts[1], 5, 0.1 + 1e-9);             // fuel off over 5 s
   EXPECT_NEAR(starts[4] - starts[3], 5, 0.1 + 1e-9); // the restart delay
-  for (const auto& s : run.samples) {
-    if (s.phase == EnginePhase::Coasting) {
-      EXPECT_GT(s.x[kStopN], 0.30 * n0 - 1e-3 * n0);
+  for (std::size_t i = 0; i < tr.size(); ++i) {
+    const double n = tr.column(i, kColumnRevolutions);
+    if (engine_phase_at(tr, i) == EnginePhase::Coasting) {
+      EXPECT_GT(n, 0.30 * n0 - 1e-3 * n0);
     }
-    if (s.phase == EnginePhase::Braking) {
-      EXPECT_LE(s.x[kStopN], 0.30 * n0 + 1e-3 * n0);
-      EXPECT_GT(s.x[kStopN], -1e-3 * n0);
+    if (engine_phase_at(tr, i) == EnginePhase::Braking) {
+      EXPECT_LE(n, 0.30 * n0 + 1e-3 * n0);
+      EXPECT_GT(n, -1e-3 * n0);
     }
   }
   ASSERT_TRUE(run.measures.shaft_reversal_time.has_value());
   EXPECT_GT(*run.measures.shaft_reversal_time, starts[2]);  // after the brake is applied
   EXPECT_NEAR(*run.measures.shaft_reversal_time, starts[3], 0.1 + 1e-9);  // braking ends at n = 0
-  EXPECT_LT(run.samples.back().x[kStopN], 0);  // running astern at the end
+  EXPECT_LT(tr.column(tr.size() - 1, kColumnRevolutions), 0);  // running astern at the end
 }
 
 // ---------------------------------------------------------------------------------------
@@ -236,12 +239,14 @@ TEST(CrashStopProperties, TurbineIsReversingForItsReversalTimeThenAstern) {
   ASSERT_EQ(t_r, 10.0);
   std::vector<EnginePhase> order;
   double astern_from = -1;
-  for (const auto& s : run.samples) {
-    if (order.empty() || s.phase != order.back()) {
-      order.push_back(s.phase);
-      if (s.phase == EnginePhase::Astern) astern_from = s.t;
+  for (std::size_t i = 0; i < run.trajectory.size(); ++i) {
+    const EnginePhase phase = engine_phase_at(run.trajectory, i);
+    const double t = run.trajectory[i].t;
+    if (order.empty() || phase != order.back()) {
+      order.push_back(phase);
+      if (phase == EnginePhase::Astern) astern_from = t;
     }
-    if (s.t < t_r - 1e-9) EXPECT_EQ(s.phase, EnginePhase::Reversing) << "at t = " << s.t;
+    if (t < t_r - 1e-9) EXPECT_EQ(phase, EnginePhase::Reversing) << "at t = " << t;
   }
   EXPECT_EQ(order, (std::vector<EnginePhase>{EnginePhase::Reversing, EnginePhase::Astern}));
   EXPECT_NEAR(astern_from, t_r, 1e-6);
@@ -250,7 +255,8 @@ TEST(CrashStopProperties, TurbineIsReversingForItsReversalTimeThenAstern) {
   const MarinerStop at_once([](ShipData& s) { s.stopping->engine.turbine.reversal_time = 0; });
   const auto sudden = at_once.stop(0.104);
   ASSERT_TRUE(sudden.measures.stopped) << sudden.result.message;
-  for (const auto& s : sudden.samples) EXPECT_EQ(s.phase, EnginePhase::Astern) << "at t = " << s.t;
+  for (std::size_t i = 0; i < sudden.trajectory.size(); ++i)
+    EXPECT_EQ(engine_phase_at(sudden.trajectory, i), EnginePhase::Astern) << "at t = " << sudden.trajectory[i].t;
   EXPECT_LT(sudden.measures.track_reach, run.measures.track_reach);  // the astern torque from t = 0
 }
 
@@ -319,6 +325,38 @@ TEST(CrashStopProperties, MarinerTrackReachLiesInThePublishedRangeAndRespondsToP
   EXPECT_LE(p05, reach + 1e-9);
   EXPECT_LE(jhalf, reach + 1e-9);
   EXPECT_GE(jtwice, reach - 1e-9);
+}
+
+// ---------------------------------------------------------------------------------------
+// (f) The stop's rudder is moved by the ship's steering gear, as every maneuver's rudder is
+// (one simulator, one rudder schedule: maneuver/rudder.hpp). With a servo gear it approaches
+// the order exponentially after the rate-limited phase; a constant-rate ramp, which the stop
+// used whatever the gear, would have arrived earlier and differs by degrees while the servo
+// closes the last rate x T of the travel.
+TEST(CrashStopProperties, TheRudderFollowsTheServoSteeringGear) {
+  const double order = 20 * std::numbers::pi / 180;
+  const MarinerStop m([&](ShipData& s) {
+    s.steering.model = SteeringModel::Servo;
+    s.steering.servo_time_constant = 4.0;
+    s.stopping->rudder = order;
+  });
+  const auto run = m.stop(0.104);
+  ASSERT_TRUE(run.measures.stopped) << run.result.message;
+  const SteeringGear& gear = m.file.ship.steering;
+  RudderSchedule servo(gear, m.prediction.initial_rudder);
+  servo.order(0, order);
+  SteeringGear ramp_gear = gear;
+  ramp_gear.model = SteeringModel::ConstantRate;
+  RudderSchedule ramp(ramp_gear, m.prediction.initial_rudder);
+  ramp.order(0, order);
+  double largest_gap = 0;
+  for (const Sample& s : run.trajectory.samples()) {
+    EXPECT_NEAR(s.rudder, servo.angle(s.t), 1e-12) << "at t = " << s.t;
+    EXPECT_NEAR(s.rudder_rate, servo.rate(s.t), 1e-12) << "at t = " << s.t;
+    largest_gap = std::max(largest_gap, std::abs(s.rudder - ramp.angle(s.t)));
+  }
+  EXPECT_GT(largest_gap, 1.0 * std::numbers::pi / 180);  // the servo's lag behind the ramp
+  EXPECT_NEAR(run.trajectory.back().rudder, order, 1e-3 * order);  // there by the end of the stop
 }
 
 }  // namespace

@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "../support/reference.hpp"
+#include "shipman/io/crash_stop_history.hpp"
 #include "shipman/model/abkowitz.hpp"
 #include "shipman/model/hull_model.hpp"
 #include "shipman/stopping/crash_stop.hpp"
@@ -121,8 +122,8 @@ constexpr Scenario kScenarios[] = {{"a", 80, -80, 50}, {"b", 80, -40, 50}, {"c",
 
 // The value of the run's samples at time t (a sample falls on every reference time: the
 // steps divide 50 s).
-const CrashStopSample& sample_at(const CrashStopRun& run, double t) {
-  for (const auto& s : run.samples)
+CrashStopRow sample_at(const CrashStopRun& run, double t) {
+  for (const CrashStopRow& s : crash_stop_rows(run, 0))
     if (std::abs(s.t - t) < 1e-9) return s;
   throw std::runtime_error("no sample at t = " + std::to_string(t));
 }
@@ -165,11 +166,11 @@ TEST(CrashStopTanker, MatchesTheIndependentIntegrationInAllFourScenarios) {
     EXPECT_NEAR(*r.measures.shaft_reversal_time, ref.scalar.at("time_n_zero"), kStep) << s.name;
     for (const auto& [t, u] : ref.at.at("u")) {
       if (t >= t_stop) continue;  // the end sample is checked through the measures
-      const auto& sample = sample_at(r, t);
-      EXPECT_NEAR(sample.x[kStopU], u, kRelative * ref.scalar.at("u0")) << s.name << " u at t = " << t;
-      EXPECT_NEAR(sample.x[kStopN] * 60, ref.at.at("n").at(t), kRelative * s.n0_rpm) << s.name << " n at t = " << t;
-      EXPECT_NEAR(sample.x[kStopX0], ref.at.at("x").at(t), kRelative * x_stop) << s.name << " x at t = " << t;
-      EXPECT_NEAR(sample.forces.thrust * (1 - kThrustDeduction), ref.at.at("effective_thrust").at(t) * 1e6,
+      const CrashStopRow sample = sample_at(r, t);
+      EXPECT_NEAR(sample.u, u, kRelative * ref.scalar.at("u0")) << s.name << " u at t = " << t;
+      EXPECT_NEAR(sample.revolutions * 60, ref.at.at("n").at(t), kRelative * s.n0_rpm) << s.name << " n at t = " << t;
+      EXPECT_NEAR(sample.advance, ref.at.at("x").at(t), kRelative * x_stop) << s.name << " x at t = " << t;
+      EXPECT_NEAR(sample.thrust * (1 - kThrustDeduction), ref.at.at("effective_thrust").at(t) * 1e6,
                   kRelative * 1e6 * std::abs(ref.at.at("effective_thrust").at(0)))
           << s.name << " (1 - t) T at t = " << t;
     }

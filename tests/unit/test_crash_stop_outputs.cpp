@@ -61,7 +61,7 @@ TEST(CrashStopOutputs, TheMarinerStopsAndRowsFollowTheInterval) {
   EXPECT_GE(first_astern->t, *run.measures.shaft_reversal_time);
   EXPECT_LT(first_astern->t, *run.measures.shaft_reversal_time + 20 + 1e-9);
   // Interval 0: every sample.
-  EXPECT_EQ(crash_stop_rows(run, 0).size(), run.samples.size());
+  EXPECT_EQ(crash_stop_rows(run, 0).size(), run.trajectory.size());
 }
 
 TEST(CrashStopOutputs, ResultsJsonHoldsTheMeasuresAndTheHistory) {
@@ -83,9 +83,9 @@ TEST(CrashStopOutputs, ResultsJsonHoldsTheMeasuresAndTheHistory) {
   EXPECT_EQ(c["assumptions_propeller"].get<std::string>(), p.ship.stopping->assumptions_propeller);
   EXPECT_EQ(c["run"]["status"].get<std::string>(), std::string(outcome_name(run.result.outcome)));
   const auto& h = c["history"];
-  ASSERT_EQ(h.size(), run.samples.size());  // the default history interval: every step
+  ASSERT_EQ(h.size(), run.trajectory.size());  // the default history interval: every step
   EXPECT_DOUBLE_EQ(h.back()["t_s"].get<double>(), run.measures.time_to_stop);
-  EXPECT_DOUBLE_EQ(h.back()["track_m"].get<double>(), run.samples.back().x[kStopTrack]);
+  EXPECT_DOUBLE_EQ(h.back()["track_m"].get<double>(), run.trajectory.column(run.trajectory.size() - 1, kColumnTrack));
   EXPECT_DOUBLE_EQ(h.front()["revolutions_rev_s"].get<double>(), run.measures.approach_revolutions);
   for (const char* key : {"thrust_N", "torque_N_m", "power_W", "speed_kn", "engine_phase"})
     EXPECT_TRUE(h.front().contains(key)) << key;
@@ -109,7 +109,7 @@ TEST(CrashStopOutputs, TheOutputSetHasCrashStopCsvWithEveryRow) {
     ++n;
     last = line;
   }
-  EXPECT_EQ(n, p.crash_stop->samples.size());
+  EXPECT_EQ(n, p.crash_stop->trajectory.size());
   const auto cells = test::split_csv_line(last);
   ASSERT_EQ(cells.size(), 17u);
   EXPECT_NEAR(std::stod(cells[0]), p.crash_stop->measures.time_to_stop, 1e-9);

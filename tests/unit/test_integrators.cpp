@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <vector>
 
 #include "../support/reference.hpp"
 #include "shipman/core/units.hpp"
@@ -124,5 +126,77 @@ TEST(Convergence, DefaultIntegratorIsConvergedToACentimetre) {
     const auto& zb = b.zigzags.front().measures.overshoots;
     ASSERT_EQ(za.size(), zb.size());
     for (std::size_t i = 0; i < za.size(); ++i) EXPECT_NEAR(units::deg(za[i]), units::deg(zb[i]), 1e-4);
+  }
+}
+
+namespace {
+
+// The MARINER's model and gear, straight ahead at its approach speed with the rudder at the
+// prediction's initial angle.
+struct MarinerRun {
+  Prediction p = predict(mariner().ship, PredictionSpec{}, PredictionOptions{});
+  HullModel model = prediction_model(p);
+};
+
+}  // namespace
+
+// A measured rudder angle is replayed as the simulator's input, bypassing the steering gear
+// (for identification from trial records). Replaying the gear's own schedule of a 35 deg turn
+// reproduces the turn sample for sample with the classic step, which reads the rudder at the
+// step ends only; the recorded rudder is the replayed angle.
+TEST(Simulator, ReplayedRudderBypassesTheSteeringGear) {
+  const MarinerRun m;
+  IntegratorOptions classic;
+  classic.kind = IntegratorKind::Classic;
+  Simulator geared(m.model, mariner().ship.steering, classic);
+  geared.reset(m.p.initial_state, m.p.initial_rudder);
+  geared.order_rudder(units::rad(35.0));
+  geared.run_until(300);
+  RudderSchedule schedule(mariner().ship.steering, m.p.initial_rudder);
+  schedule.order(0, units::rad(35.0));
+  SteeringGear frozen = mariner().ship.steering;
+  frozen.rate = 1e-6;  // the gear would hardly move: the replay, not the gear, must turn the ship
+  Simulator replayed(m.model, frozen, classic);
+  replayed.reset(m.p.initial_state, m.p.initial_rudder);
+  replayed.replay_rudder([&](double t) { return schedule.angle(t); });
+  replayed.run_until(300);
+  const Trajectory &a = geared.trajectory(), &b = replayed.trajectory();
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(b[i].rudder, schedule.angle(b[i].t));
+    EXPECT_EQ(a[i].x.psi, b[i].x.psi) << "at t = " << a[i].t;
+    EXPECT_EQ(a[i].x.y0, b[i].x.y0) << "at t = " << a[i].t;
+  }
+  EXPECT_LT(units::deg(b.back().x.psi), -90.0);  // it turned to port
+}
+
+// The fixed-step integrator is classical Runge-Kutta 4: on the MARINER turning from its
+// straight course with the rudder held at 10 deg (a smooth input: the fixed steps do not cut
+// at the gear's breakpoints), halving the step divides the heading error at 200 s (against
+// the adaptive integrator at 1e-12) by 16, the fourth order.
+TEST(Simulator, FixedStepRk4IsFourthOrder) {
+  const MarinerRun m;
+  auto heading = [&](IntegratorOptions o) {
+    Simulator sim(m.model, mariner().ship.steering, o);
+    sim.reset(m.p.initial_state, units::rad(10.0));
+    sim.run_until(200);
+    return sim.state().psi;
+  };
+  IntegratorOptions exact;
+  exact.rel_tol = exact.abs_tol = 1e-13;
+  exact.max_step = 0.25;
+  const double reference = heading(exact);
+  std::vector<double> errors;
+  for (const double dt : {2.0, 1.0, 0.5}) {
+    IntegratorOptions rk4;
+    rk4.kind = IntegratorKind::FixedRk4;
+    rk4.classic_step = dt;
+    errors.push_back(std::abs(heading(rk4) - reference));
+  }
+  std::printf("RK4 heading error at 200 s, dt 2 / 1 / 0.5 s: %.3e %.3e %.3e rad; ratios %.2f %.2f\n", errors[0],
+              errors[1], errors[2], errors[0] / errors[1], errors[1] / errors[2]);
+  for (std::size_t i = 0; i + 1 < errors.size(); ++i) {
+    EXPECT_GT(errors[i] / errors[i + 1], 12.0) << "halving " << i;
+    EXPECT_LT(errors[i] / errors[i + 1], 20.0) << "halving " << i;
   }
 }

@@ -3,8 +3,12 @@
 /// Axes and signs: docs/conventions.md (docs/model.md section 1). SI units, radians.
 
 #include <array>
+#include <cassert>
 #include <cmath>
 #include <cstddef>
+#include <optional>
+#include <span>
+#include <string_view>
 #include <vector>
 
 namespace shipman {
@@ -47,19 +51,50 @@ struct Sample {
   double rudder_rate = 0;  ///< d(delta)/dt [rad/s]
 };
 
-/// A time history of samples, increasing in t. Analysis sees only this, never the model,
-/// so it works as well on sea-trial data (with derivatives estimated).
+/// A named column a trajectory records beside the six states of each sample: a further state of
+/// the model (the shaft's revolutions), or a quantity the model computes at the sample (the
+/// thrust). The model that is simulated declares them (docs/architecture.md section 3).
+struct TrajectoryColumn {
+  std::string_view key;  ///< the results.json and Python name, its unit in it: "revolutions_rev_s", "thrust_N", "blend"
+};
+
+/// A time history of samples, increasing in t, with the model's further columns (none for the
+/// 3-DOF manoeuvring models). Analysis sees only this, never the model, so it works as well
+/// on sea-trial data (with derivatives estimated).
 class Trajectory {
  public:
-  void push(const Sample& s) { samples_.push_back(s); }
   using Samples = std::vector<Sample>;
+  /// Declares the further columns every sample carries (a static table of the model's); clears.
+  void set_columns(std::span<const TrajectoryColumn> columns) {
+    clear();
+    columns_ = columns;
+  }
+  std::span<const TrajectoryColumn> columns() const { return columns_; }
+  /// The index of the column named `key`, if the trajectory has it.
+  std::optional<std::size_t> column_index(std::string_view key) const;
+  /// Appends a sample; `extra` holds one value per column, at least columns().size() (nothing
+  /// when there are none).
+  void push(const Sample& s, std::span<const double> extra = {}) {
+    samples_.push_back(s);
+    if (!columns_.empty()) {
+      assert(extra.size() >= columns_.size());
+      extra_.insert(extra_.end(), extra.begin(), extra.begin() + static_cast<std::ptrdiff_t>(columns_.size()));
+    }
+  }
   const Samples& samples() const { return samples_; }
   bool empty() const { return samples_.empty(); }
   std::size_t size() const { return samples_.size(); }
   const Sample& front() const { return samples_.front(); }
   const Sample& back() const { return samples_.back(); }
   const Sample& operator[](std::size_t i) const { return samples_[i]; }
-  void clear() { samples_.clear(); }
+  /// Column `c` of sample `i`.
+  double column(std::size_t i, std::size_t c) const { return extra_[i * columns_.size() + c]; }
+  /// The columns' values, sample after sample (columns().size() per sample).
+  const std::vector<double>& column_values() const { return extra_; }
+  void clear() {
+    samples_.clear();
+    extra_.clear();
+  }
 
   /// State at time t by cubic Hermite interpolation between the enclosing samples
   /// (third order, using the stored derivatives). t is clamped to the recorded range.
@@ -70,6 +105,8 @@ class Trajectory {
  private:
   std::size_t segment(double t) const;
   Samples samples_;
+  std::span<const TrajectoryColumn> columns_;
+  std::vector<double> extra_;
 };
 
 }  // namespace shipman

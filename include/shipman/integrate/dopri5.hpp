@@ -2,6 +2,8 @@
 /// Adaptive Dormand-Prince 5(4) with dense output (Boost.Odeint), behind a small
 /// interface that knows only x' = f(t, x). Odeint stays a private dependency.
 
+#include <array>
+#include <cstddef>
 #include <functional>
 #include <memory>
 #include <utility>
@@ -10,25 +12,29 @@
 
 namespace shipman {
 
-class DenseDopri5 {
+/// For a state of N components. Instantiated in src/integrate/dopri5.cpp for the sizes of the
+/// models the simulator runs (6: the 3-DOF manoeuvring model; 8: the crash stop's).
+template <std::size_t N>
+class BasicDenseDopri5 {
  public:
+  using Vector = std::array<double, N>;
   /// dx/dt = f(x, t): fills `dxdt`.
-  using System = std::function<void(const StateVector& x, StateVector& dxdt, double t)>;
+  using System = std::function<void(const Vector& x, Vector& dxdt, double t)>;
 
   /// Error tolerances per component (|err| <= abs_tol + rel_tol |x|); `max_step` [s] > 0
   /// bounds the step so that recorded histories keep a useful resolution.
-  DenseDopri5(double abs_tol, double rel_tol, double max_step);
-  ~DenseDopri5();
-  DenseDopri5(DenseDopri5&&) noexcept;
-  DenseDopri5& operator=(DenseDopri5&&) noexcept;
+  BasicDenseDopri5(double abs_tol, double rel_tol, double max_step);
+  ~BasicDenseDopri5();
+  BasicDenseDopri5(BasicDenseDopri5&&) noexcept;
+  BasicDenseDopri5& operator=(BasicDenseDopri5&&) noexcept;
 
   /// Starts (or restarts, after a discontinuity) at (t, x) with trial step dt.
-  void initialize(const StateVector& x, double t, double dt);
+  void initialize(const Vector& x, double t, double dt);
   /// One accepted step; returns the interval (t_before, t_after) it covers.
   std::pair<double, double> do_step(const System& f);
   /// Dense output inside the last step (fourth order).
-  StateVector state_at(double t) const;
-  const StateVector& current_state() const;
+  Vector state_at(double t) const;
+  const Vector& current_state() const;
   double current_time() const;
   double current_time_step() const;
 
@@ -36,5 +42,10 @@ class DenseDopri5 {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+using DenseDopri5 = BasicDenseDopri5<kStateSize>;
+
+extern template class BasicDenseDopri5<6>;
+extern template class BasicDenseDopri5<8>;
 
 }  // namespace shipman

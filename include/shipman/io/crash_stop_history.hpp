@@ -11,7 +11,7 @@
 
 namespace shipman {
 
-/// One row, in SI: every quantity of one propeller (shaft), as CrashStopSample has it.
+/// One row, in SI: every quantity of one propeller (shaft), as the run's trajectory has it.
 struct CrashStopRow {
   double t = 0;              ///< [s] after the order
   double u = 0, v = 0;       ///< [m/s], u the forward speed

@@ -1,12 +1,14 @@
 #pragma once
 /// The crash-stop maneuver (docs/stopping.md section 5): from the approach course, full
-/// astern ordered at t = 0 and the rudder ordered to `StoppingData::rudder`; the run ends
-/// when the ship is dead in the water, its forward speed down to zero. Fixed-step RK4; a
-/// step in which the engine's phase changes is cut where it changes, and the end is
-/// located on the cubic Hermite interpolant of the last step.
+/// astern ordered at t = 0 and the rudder ordered to `StoppingData::rudder` (the steering
+/// gear moves it, as in every maneuver); the run ends when the ship is dead in the water, its
+/// forward speed down to zero. It runs on the one simulator (maneuver/simulator.hpp) with the
+/// stopping model's 8 states and the engine's phase as the model's mode: fixed-step RK4, a
+/// step in which the engine's phase changes cut where it changes, the end located on the
+/// cubic Hermite interpolant of the last step.
 
+#include <cstddef>
 #include <optional>
-#include <vector>
 
 #include "shipman/core/state.hpp"
 #include "shipman/maneuver/maneuvers.hpp"
@@ -15,13 +17,23 @@
 
 namespace shipman {
 
-struct CrashStopSample {
-  double t = 0;             ///< [s] after the order
-  StoppingState x{};        ///< state at t
-  double rudder = 0;        ///< [rad]
-  StoppingForces forces;    ///< at t
-  EnginePhase phase = EnginePhase::Reversing;
+/// The trajectory columns of a crash stop beside the six states (Trajectory::column), in
+/// this order: the stopping model's two further states, then its forces and the engine phase.
+enum CrashStopColumn : std::size_t {
+  kColumnRevolutions = 0,  ///< n [rev/s], "revolutions_rev_s"
+  kColumnTrack,            ///< distance run along the track [m], "track_m"
+  kColumnThrust,           ///< of one propeller [N], + ahead, "thrust_N"
+  kColumnTorque,           ///< propeller torque [N m], "torque_N_m"
+  kColumnEngineTorque,     ///< [N m], "engine_torque_N_m"
+  kColumnResistance,       ///< R(u) [N], "resistance_N"
+  kColumnBlend,            ///< weight of the manoeuvring model, 0..1, "blend"
+  kColumnPitchAngle,       ///< beta [rad], "pitch_angle_rad"
+  kColumnEnginePhase,      ///< the EnginePhase as a number, "engine_phase"
+  kCrashStopColumns
 };
+
+/// The engine phase of trajectory sample `i`.
+EnginePhase engine_phase_at(const Trajectory& trajectory, std::size_t i);
 
 /// The IMO measures of a stop (MSC/Circ.1053; docs/stopping.md section 5). Distances [m], times [s].
 struct CrashStopMeasures {
@@ -41,12 +53,11 @@ struct CrashStopMeasures {
 struct CrashStopOptions {
   double time_step = 0;   ///< [s]; 0: L / u0 / 200, within [0.005, 0.5] s
   double time_limit = 0;  ///< [s]; 0: StoppingData::time_limit
-  /// [s] between the samples kept (0: every step); the end sample is always kept.
-  double sample_interval = 0;
 };
 
 struct CrashStopRun {
-  std::vector<CrashStopSample> samples;  ///< from t = 0 to the end
+  /// Every step from t = 0 to the end, with the columns of CrashStopColumn.
+  Trajectory trajectory;
   CrashStopMeasures measures;
   RunResult result;  ///< EventReached/Completed when stopped; TimeLimit/Failed otherwise
   double time_step = 0;  ///< the step used [s]
@@ -56,7 +67,8 @@ struct CrashStopRun {
 double crash_stop_time_step(const StoppingModel& model, const CrashStopOptions& options);
 
 /// Runs the crash stop from `initial` (u, v, r, psi, x0, y0 of the approach course) with
-/// the rudder at `initial_rudder` [rad] moved by `gear` to the stop's rudder angle.
+/// the rudder at `initial_rudder` [rad] moved by `gear` (constant rate or servo,
+/// maneuver/rudder.hpp) to the stop's rudder angle.
 CrashStopRun run_crash_stop(const StoppingModel& model, const State& initial, double initial_rudder,
                             const SteeringGear& gear, const CrashStopOptions& options = {});
 
