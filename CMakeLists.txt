@@ -110,7 +110,12 @@ set(SHIPMAN_ENGINE_SOURCES
   src/io/toml_reader.cpp
   src/io/history_csv.cpp
   src/io/crash_stop_history.cpp
+  src/report/report_document.cpp
+  src/report/report_sections.cpp
   src/report/text_report.cpp
+  src/report/text_report_ship.cpp
+  src/report/text_report_maneuvers.cpp
+  src/report/text_report_stopping.cpp
   src/prediction.cpp
   src/work_estimate.cpp
   src/output_set.cpp
@@ -141,6 +146,11 @@ set(SHIPMAN_PLOTS_SOURCES
   src/report/prediction_figures.cpp
   src/report/plplot_renderer.cpp
   src/report/figure_files.cpp
+  src/report/html_page.cpp
+  src/report/report_document_html.cpp
+  src/report/html_sections_ship.cpp
+  src/report/html_sections_maneuvers.cpp
+  src/report/html_sections_stopping.cpp
   src/report/html_report.cpp
   src/report/prediction_outputs.cpp
   src/study/study_plots.cpp

@@ -1,6 +1,6 @@
 #pragma once
 // Pieces of the prediction's report.html that the study's report.html uses too
-// (src/report/html_report.cpp defines them); private to the plots library.
+// (src/report/html_page.cpp defines them); private to the plots library.
 
 #include <optional>
 #include <string>

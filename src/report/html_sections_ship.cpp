@@ -1,0 +1,159 @@
+// report.html's sections on the ship's model (docs/plots.md, "The HTML report"): the X fit
+// (docs/propulsion.md), the coefficients or the MMG parameters (docs/mmg.md) and the
+// stability roots (docs/model.md section 7).
+#include <cctype>
+#include <cmath>
+#include <fmt/format.h>
+
+#include "report/html_sections.hpp"
+#include "shipman/io/mmg_parameter_list.hpp"
+#include "shipman/io/names.hpp"
+
+namespace shipman::html {
+namespace {
+
+using units::deg;
+
+std::string plant_text(const PowerPlant& plant) {
+  if (plant.constant_rpm) return "constant propeller revolutions during the maneuver";
+  const char* kind = plant.torque_exponent == -1 ? "turbine: " : plant.torque_exponent == 0 ? "diesel: " : "";
+  return fmt::format("{}propeller torque proportional to revolutions to the power {:g} during the maneuver", kind,
+                     plant.torque_exponent);
+}
+
+/// The MMG parameters in one table per group, the paper's symbols (page 3 of an MMG ship).
+void mmg_parameter_tables(HtmlReport& r, const MmgModel& mmg) {
+  Page& page = r.page;
+  page.line("<section id=\"coefficients\"><h2>MMG parameters and stability</h2>");
+  page.line("<p class=\"note\">The paper's symbols (ship-file keys in the [mmg] tables). X′_H, Y′_H = X_H, Y_H / "
+            "(½ ρ L d U²); N′_H = N_H / (½ ρ L² d U²); v′_m = v_m/U, r′ = r L/U with U = √(u² + v_m²); "
+            "m′_x, m′_y = m_x, m_y / (½ ρ L² d); J′_z = J_z / (½ ρ L⁴ d); x′_P, x′_R, x′_H, l′_R over L, "
+            "from midship, + forward (eqs. 7, 8). C_2+, γ_R+: for β_P, β_R &gt; 0; C_2−, γ_R−: for &lt; 0. "
+            "Dimensional values in SI.</p>");
+  const std::vector<MmgParameterRow> params = mmg_parameter_rows(mmg.parameters(), mmg.revolutions());
+  page.begin_row();
+  using enum MmgParameterGroup;
+  for (const MmgParameterGroup g : {AddedMass, Hull, Propeller, Rudder}) {
+    std::vector<std::vector<std::string>> rows;
+    for (const MmgParameterRow& row : params)
+      if (row.group == g)
+        rows.push_back({std::string(row.symbol), fmt::format("{:.6g}", row.value), std::string(row.unit)});
+    std::string name(mmg_group_name(g));
+    for (std::size_t i = 1; i < name.size(); ++i) name[i] = static_cast<char>(std::tolower(name[i]));
+    page.table({th("parameter"), th("value"), th("unit")}, rows, "kv", name);
+  }
+  page.end_row();
+}
+
+/// The coefficients of the three equations, as used (page 3).
+void coefficient_table(HtmlReport& r) {
+  const Prediction& p = r.p;
+  Page& page = r.page;
+  page.line("<section id=\"coefficients\"><h2>Coefficients and stability</h2>");
+  const auto eq = p.coefficients.report_columns();
+  const std::size_t n = std::max({eq[0].size(), eq[1].size(), eq[2].size()});
+  std::vector<std::vector<std::string>> rows;
+  for (std::size_t r = 0; r < n; ++r) {
+    std::vector<std::string> row;
+    for (const auto& column : eq) {
+      row.push_back(r < column.size() ? monomial_name(column[r]) : "");
+      row.push_back(r < column.size() ? num(p.coefficients.get(column[r]) * 1e5, 1) : "");
+    }
+    rows.push_back(row);
+  }
+  page.begin_row();
+  page.table({th("X equation"), th("value", "×10⁻⁵"), th("Y equation"), th("value", "×10⁻⁵"), th("N equation"),
+              th("value", "×10⁻⁵")},
+             rows, "coef",
+             p.xfit ? "Non-dimensional coefficients as used (fitted X coefficients in place)"
+             : p.ship.forms.thrust_polynomial
+                 ? "Non-dimensional coefficients as given (the propeller's thrust and the resistance come from the thrust polynomial)"
+                 : "Non-dimensional coefficients as given");
+}
+
+/// The stability roots, the criterion and the neutral rudder angle; for an MMG ship the
+/// linear derivatives the roots are of.
+void stability_table(HtmlReport& r, const HullModel& hull) {
+  const Prediction& p = r.p;
+  Page& page = r.page;
+  const MmgModel* mmg = hull.mmg();
+  if (mmg) page.begin_row();
+  const Stability& s = p.stability;
+  std::vector<std::vector<std::string>> st;
+  if (s.complex_roots) {
+    st.push_back({"σ₁", sci(s.sigma1) + " + " + sci(s.sigma_imag) + " i", "non-dim."});
+    st.push_back({"σ₂", sci(s.sigma2) + " − " + sci(s.sigma_imag) + " i", "non-dim."});
+  } else {
+    st.push_back({"σ₁", sci(s.sigma1), "non-dim."});
+    st.push_back({"σ₂", sci(s.sigma2), "non-dim."});
+  }
+  st.push_back({"σ₃", sci(s.sigma3), "non-dim."});
+  st.push_back({"stability criterion C = YV·NR − NV·YR",
+                fmt::format("{} ({})", sci(s.C), s.C > 0 ? "stable" : "unstable"), "non-dim."});
+  if (mmg) {
+    // The roots are those of the MMG model's linear derivatives on the approach course.
+    const Coefficients d = hull.linear_derivatives();
+    using enum Coef;
+    for (const auto& [name, c] : {std::pair{"YV", YV}, {"YR", YR}, {"YD", YD}, {"NV", NV}, {"NR", NR}, {"ND", ND}})
+      st.push_back({fmt::format("{} of the linear derivatives (½ ρ L² u², rigid body, propeller and rudder included)", name),
+                    num(d[c] * 1e5, 1), "×10⁻⁵"});
+  }
+  st.push_back({"slope of the r–δ curve at δ = 0",
+                std::isfinite(s.r_delta_slope) ? num(s.r_delta_slope, 4) : "– (undefined: C = 0)", "(deg/s)/deg"});
+  st.push_back({"neutral rudder angle", num(deg(s.neutral_rudder), 2), "deg"});
+  st.push_back({"initial rudder angle of all maneuvers", num(deg(p.initial_rudder), 2), "deg"});
+  if (p.initial_condition == InitialCondition::StraightEquilibrium)
+    st.push_back({"initial drift angle (straight-course equilibrium)", num(deg(p.initial_state.drift()), 3), "deg"});
+  page.table({th("stability"), th("value"), th("unit")}, st, "kv", "Stability roots (time in L/u₀)");
+  page.end_row();
+  page.line("</section>");
+}
+
+}  // namespace
+
+void xfit_section(HtmlReport& r) {
+  const Prediction& p = r.p;
+  const Units& u = r.u;
+  Page& page = r.page;
+  if (!p.xfit || !p.ship.propulsion) return;
+  const XFitResult& x = *p.xfit;
+  const PropulsionData& prop = *p.ship.propulsion;
+  page.line("<section id=\"xfit\"><h2>X coefficients from resistance and propeller data</h2>");
+  page.line("<p>X = T(1 − t) − R = XU·Δu′ + XUU·Δu′² + XUUU·Δu′³ (non-dimensional), Δu′ = (u − u₀)/u. " +
+            esc(fmt::format("Approach speed u₀ = {:.2f} kn, wake fraction w = {:.3f}, thrust deduction t = {:.3f}; ",
+                            p.ship.approach_speed / units::kKnot, prop.wake_fraction, prop.thrust_deduction)) +
+            esc(plant_text(prop.plant)) + "; open-water curves read by " + esc(name_of(x.interpolation)) +
+            ".</p>");
+  std::vector<std::vector<std::string>> ow;
+  for (std::size_t i = 0; i < prop.open_water.J.size(); ++i)
+    ow.push_back({num(prop.open_water.J[i], 3), num(prop.open_water.KT[i], 4), num(prop.open_water.KQ[i], 5)});
+  page.begin_row();
+  page.table({th("J"), th("KT"), th("KQ")}, ow, "", "Open-water curves");
+  std::vector<std::vector<std::string>> rows;
+  for (const XFitRow& r : x.rows)
+    rows.push_back({num(r.speed / units::kKnot, 1), num(r.effective_power / u.power, 0),
+                    num(r.resistance / u.force, u.imperial ? 0 : 1), num(r.thrust / u.force, u.imperial ? 0 : 1),
+                    num(r.torque / u.torque, u.imperial ? 0 : 1), num(r.revolutions * 60, 1),
+                    num(r.x_force / u.force, u.imperial ? 0 : 1), num(r.du, 3), num(r.x_prime * 1e5, 2),
+                    num(r.x_prime_faired * 1e5, 2)});
+  page.table({th("speed", "kn"), th("EHP", u.power_name), th("resistance", u.force_name),
+              th("thrust", u.force_name), th("torque", u.torque_name), th("revolutions", "rpm"),
+              th("X force", u.force_name), th("Δu′", "–"), th("X′", "×10⁻⁵"), th("X′ faired", "×10⁻⁵")},
+             rows, "", "Operating points at the EHP speeds");
+  page.table({th("coefficient"), th("value", "×10⁻⁵")},
+             {{"XU", num(x.XU * 1e5, 1)}, {"XUU", num(x.XUU * 1e5, 1)}, {"XUUU", num(x.XUUU * 1e5, 1)},
+              {"X0", num(x.X0 * 1e5, 3)}},
+             "kv", "Fitted coefficients (non-dimensional)");
+  page.end_row();
+  page.line("</section>");
+}
+
+void coefficients_section(HtmlReport& r, const HullModel& hull) {
+  if (const MmgModel* mmg = hull.mmg())
+    mmg_parameter_tables(r, *mmg);
+  else
+    coefficient_table(r);
+  stability_table(r, hull);
+}
+
+}  // namespace shipman::html
