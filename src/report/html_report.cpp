@@ -56,7 +56,6 @@ std::vector<std::pair<std::string, std::string>> contents(const Prediction& p, c
 void head(HtmlReport& r, const HullModel& hull) {
   const Prediction& p = r.p;
   Page& page = r.page;
-  const bool classic = p.options.integrator.kind == IntegratorKind::Classic;
   page.line("<!DOCTYPE html>");
   page.line("<html lang=\"en\"><head><meta charset=\"utf-8\">");
   page.line("<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">");
@@ -68,10 +67,7 @@ void head(HtmlReport& r, const HullModel& hull) {
   if (!p.ship.identification.empty()) page.line("<p class=\"meta\">" + esc(p.ship.identification) + "</p>");
   page.line("<p class=\"meta\">Prediction of the standard maneuvers by shipman (the successor of DTMB program XPMC, "
             "Report 2130, 1965). " +
-            esc(classic ? fmt::format("Integration: classic 1965 semi-implicit Euler, step {:g} s.",
-                                      p.options.integrator.classic_step)
-                        : fmt::format("Integration: adaptive Dormand–Prince 5(4), tolerance {:.0e}.",
-                                      p.options.integrator.rel_tol)) +
+            *report::integration_line(p).html +
             " Rudder angles + to port; heading, yaw rate and transfer + to starboard." +
             (p.options.plot_convention == PlotConvention::StarboardPositive
                  ? " The plots show the rudder + to starboard (plot convention starboard-positive)."

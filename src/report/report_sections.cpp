@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fmt/format.h>
 
+#include "report/markup.hpp"
 #include "shipman/core/units.hpp"
 #include "shipman/model/mmg.hpp"
 
@@ -132,17 +133,21 @@ std::vector<Quantity> steering_rows(const Prediction& p) {
   };
 }
 
-Section ship_data_section(const Prediction& p, HullRows hull) {
+Line integration_line(const Prediction& p) {
   const IntegratorOptions& o = p.options.integrator;
+  if (o.kind == IntegratorKind::Classic)
+    return {fmt::format("  INTEGRATION: CLASSIC (1965) SEMI-IMPLICIT EULER, STEP {:g} SEC", o.classic_step),
+            xml_escape(fmt::format("Integration: classic 1965 semi-implicit Euler, step {:g} s.", o.classic_step))};
+  return {fmt::format("  INTEGRATION: ADAPTIVE DORMAND-PRINCE 5(4), REL. TOL. {:.0e}", o.rel_tol),
+          xml_escape(fmt::format("Integration: adaptive Dormand–Prince 5(4), tolerance {:.0e}.", o.rel_tol))};
+}
+
+Section ship_data_section(const Prediction& p, HullRows hull) {
   Section s{"ship", "Ship data", "PRINCIPAL SHIP DATA (IN CONDITION TESTED)"};
   s.intro = {text_line("PRINCIPAL SHIP DATA (IN CONDITION TESTED)"), text_line("")};
   s.quantities = std::move(hull.particulars);
   for (Quantity& q : steering_rows(p)) s.quantities.push_back(std::move(q));
-  s.notes = {text_line(""),
-             text_line(fmt::format("  INTEGRATION: {}",
-                                   o.kind == IntegratorKind::Classic
-                                       ? fmt::format("CLASSIC (1965) SEMI-IMPLICIT EULER, STEP {:g} SEC", o.classic_step)
-                                       : fmt::format("ADAPTIVE DORMAND-PRINCE 5(4), REL. TOL. {:.0e}", o.rel_tol)))};
+  s.notes = {text_line(""), text_line(*integration_line(p).text)};  // report.html says it in its header
   for (Line& l : hull.notes) s.notes.push_back(std::move(l));
   for (const auto& w : p.warnings) s.notes.push_back(text_line("  WARNING: " + w));
   return s;

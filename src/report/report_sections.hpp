@@ -27,6 +27,10 @@ HullRows hull_rows(const Prediction& p, const HullModel& hull);
 /// The steering gear (docs/ship-file.md, [steering]): rudder rate, time lag, maximum angle.
 std::vector<Quantity> steering_rows(const Prediction& p);
 
+/// The integrator and its step or tolerance, as report.txt's page 1 states it and as
+/// report.html's header says it (as HTML).
+Line integration_line(const Prediction& p);
+
 /// Page 1, "Principal ship data": `hull`'s particulars, the steering gear, the
 /// integration, the model's notes and the warnings.
 Section ship_data_section(const Prediction& p, HullRows hull);
