@@ -112,6 +112,7 @@ set(SHIPMAN_ENGINE_SOURCES
   src/io/crash_stop_history.cpp
   src/report/text_report.cpp
   src/prediction.cpp
+  src/pipeline.cpp
   src/work_estimate.cpp
   src/output_set.cpp
   src/imo_runs.cpp
@@ -198,8 +199,19 @@ add_library(shipman INTERFACE)
 add_library(shipman::shipman ALIAS shipman)
 target_link_libraries(shipman INTERFACE shipman_engine shipman_plots)
 
-add_executable(shipman_cli apps/shipman/main.cpp apps/shipman/study_command.cpp apps/shipman/standard_output.cpp
-               apps/shipman/maneuver_selection.cpp apps/shipman/did_you_mean.cpp)
+set(SHIPMAN_CLI_SOURCES
+  apps/shipman/main.cpp
+  apps/shipman/predict_command.cpp
+  apps/shipman/predict_run.cpp
+  apps/shipman/imo_command.cpp
+  apps/shipman/check_command.cpp
+  apps/shipman/study_command.cpp
+  apps/shipman/option_checks.cpp
+  apps/shipman/standard_output.cpp
+  apps/shipman/maneuver_selection.cpp
+  apps/shipman/did_you_mean.cpp
+)
+add_executable(shipman_cli ${SHIPMAN_CLI_SOURCES})
 set_target_properties(shipman_cli PROPERTIES OUTPUT_NAME shipman)
 target_link_libraries(shipman_cli PRIVATE shipman::plots CLI11::CLI11 fmt::fmt shipman_warnings)
 

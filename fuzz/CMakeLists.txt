@@ -8,9 +8,7 @@ foreach(target fuzz_ship_file fuzz_study_file fuzz_study_overrides)
 endforeach()
 
 # The command line through the program's own main(), renamed.
-set(cli_sources ${PROJECT_SOURCE_DIR}/apps/shipman/main.cpp ${PROJECT_SOURCE_DIR}/apps/shipman/study_command.cpp
-    ${PROJECT_SOURCE_DIR}/apps/shipman/standard_output.cpp ${PROJECT_SOURCE_DIR}/apps/shipman/maneuver_selection.cpp
-    ${PROJECT_SOURCE_DIR}/apps/shipman/did_you_mean.cpp)
+list(TRANSFORM SHIPMAN_CLI_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/ OUTPUT_VARIABLE cli_sources)  # the top CMakeLists' list
 add_executable(fuzz_cli_options fuzz_cli_options.cpp ${cli_sources})
 set_source_files_properties(${PROJECT_SOURCE_DIR}/apps/shipman/main.cpp PROPERTIES COMPILE_DEFINITIONS main=shipman_main)
 target_link_libraries(fuzz_cli_options PRIVATE shipman::plots CLI11::CLI11 fmt::fmt shipman_warnings)

@@ -16,7 +16,7 @@
 #include "shipman/core/heap_tuning.hpp"
 #include "shipman/core/units.hpp"
 #include "shipman/io/results_json.hpp"
-#include "shipman/model/validate.hpp"
+#include "shipman/pipeline.hpp"
 #include "shipman/prediction.hpp"
 #include "shipman/report/text_report.hpp"
 
@@ -210,36 +210,22 @@ py::dict stability_dict(const Stability& s) {
 
 bool is_option(const ShipSetting& s) { return s.key.compare(0, 8, "options.") == 0; }
 
-/// The prediction as `shipman predict` makes it (apps/shipman/main.cpp run_predict): the
-/// options from `classic`, the file's open-water interpolation, the ship's options.NAME
-/// overrides, then the call's; each checked by the library; the file's warnings first.
+/// The prediction as `shipman predict` makes it (run_prediction, shipman/pipeline.hpp) of
+/// the ship as loaded: the options from `classic`, the file's open-water interpolation,
+/// the ship's options.NAME overrides, then the call's; each checked by the library; the
+/// file's warnings first.
 PredictionPtr run_predict(const LoadedShip& ship, const PredictionSpec& spec, bool classic, const Settings& given) {
-  const ShipFile& file = *ship.file;
-  PredictionOptions options = classic ? classic_1965_options() : PredictionOptions{};
-  if (file.interpolation) options.interpolation = *file.interpolation;
-  std::vector<ShipSetting> from_ship;
+  PredictionRequest request;
+  request.ship_file = ship.path;
+  request.file = ship.file;
   for (const ShipSetting& s : ship.settings)
-    if (is_option(s)) from_ship.push_back(s);
-  apply_option_settings(options, from_ship, kOverrideOption);
-  std::vector<ShipSetting> from_call;
-  for (const auto& [name, value] : given) from_call.push_back({"options." + name, value});
-  apply_option_settings(options, from_call, "predict()");
-  if (std::vector<InputProblem> problems = validate(options); !problems.empty()) throw InputError(problems);
-  if (std::vector<InputProblem> problems = validate(spec, file.ship); !problems.empty()) throw InputError(problems);
-  auto p = std::make_shared<Prediction>([&] {
-    try {
-      return predict(file.ship, spec, options, ship.path, file.key_lines);
-    } catch (const InputError& e) {
-      throw with_lines(e, file);
-    }
-  }());
-  p->provenance.input_sha256 = file.sha256;
-  for (auto& w : p->warnings)  // a warning about an overridden value names the override
-    for (const auto& [key, option] : file.set_keys)
-      if (const std::string at = ship.path + ": " + key + ": "; w.compare(0, at.size(), at) == 0)
-        w = option + ": " + w.substr(ship.path.size() + 2);
-  p->warnings.insert(p->warnings.begin(), file.warnings.begin(), file.warnings.end());
-  return p;
+    if (is_option(s)) request.settings.push_back(s);
+  request.settings_option = kOverrideOption;
+  for (const auto& [name, value] : given) request.more_options.settings.push_back({"options." + name, value});
+  request.more_options.option = "predict()";
+  request.options = classic ? classic_1965_options() : PredictionOptions{};
+  request.spec = spec;
+  return std::make_shared<Prediction>(run_prediction(request));
 }
 
 }  // namespace

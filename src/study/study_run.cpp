@@ -15,6 +15,7 @@
 #include "shipman/core/atomic_file.hpp"
 #include "shipman/core/errors.hpp"
 #include "shipman/io/results_json.hpp"
+#include "shipman/pipeline.hpp"
 #include "shipman/study/results.hpp"
 #include "study_text.hpp"
 
@@ -23,6 +24,16 @@ namespace {
 
 std::string case_directory(const StudyCase& c) {
   return fmt::format("cases/{:04}_{}", c.index, study_text::file_safe(c.name));
+}
+
+/// The case's ship file as the study's loader read it (the base file with the case's values
+/// set, study_cases.cpp): its warnings, no key lines (they would be those of the table as
+/// printed for the loader) and no SHA-256 of its own.
+ShipFile case_file(const StudyCase& c) {
+  ShipFile file;
+  file.ship = c.ship;
+  file.warnings = c.warnings;
+  return file;
 }
 
 CaseResult run_case(const Study& study, const StudyCase& c, const StudyRunOptions& options) {
@@ -38,7 +49,7 @@ CaseResult run_case(const Study& study, const StudyCase& c, const StudyRunOption
   }
   Prediction p;
   try {
-    p = predict(c.ship, c.spec, c.options, study.base_file);
+    p = predict_ship_file(case_file(c), study.base_file, c.spec, c.options);
   } catch (const InputError& e) {
     r.status = "failed";
     r.message = e.what();
@@ -57,7 +68,6 @@ CaseResult run_case(const Study& study, const StudyCase& c, const StudyRunOption
     r.status = "ok";
   }
   r.metrics = case_metrics(p);
-  p.warnings.insert(p.warnings.begin(), c.warnings.begin(), c.warnings.end());
   if (!options.output_dir.empty()) {
     auto json = results_json(p);
     if (!study.output.histories) {
