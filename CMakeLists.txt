@@ -128,6 +128,8 @@ set(SHIPMAN_ENGINE_SOURCES
   src/study/study_run.cpp
   src/study/metrics.cpp
   src/study/study_summary.cpp
+  src/study/study_report.cpp
+  src/study/study_json.cpp
   src/study/study_text.cpp
 )
 set(SHIPMAN_PLOTS_SOURCES

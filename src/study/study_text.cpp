@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <fmt/format.h>
+#include <set>
 
 namespace shipman::study_text {
 
@@ -44,6 +45,38 @@ Display display_of(const std::string& metric, const DisplayUnits& units) {
   if (ends_with(metric, "_s")) return {1, "s"};
   if (ends_with(metric, "_L")) return {1, "L"};  // ship lengths
   return {1, ""};
+}
+
+bool ends_with(std::string_view s, std::string_view suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+std::string number(double v) { return fmt::format("{}", v); }
+std::string number(const std::optional<double>& v) { return v ? number(*v) : std::string(); }
+
+Columns columns(const StudyResults& r) {
+  Columns c;
+  std::set<std::string> in_seen, m_seen;
+  for (const auto& cs : r.cases) {
+    for (const auto& i : cs.inputs)
+      if (in_seen.insert(i.key).second) c.inputs.push_back(i.key);
+    for (const auto& [name, v] : cs.metrics)
+      if (m_seen.insert(name).second) c.metrics.push_back(name);
+  }
+  return c;
+}
+
+const std::optional<double>* find_metric(const CaseResult& c, const std::string& name) {
+  for (const auto& m : c.metrics)
+    if (m.first == name) return &m.second;
+  return nullptr;
+}
+
+const StudyInput* find_input(const CaseResult& c, const std::string& key) {
+  const StudyInput* found = nullptr;
+  for (const auto& i : c.inputs)
+    if (i.key == key) found = &i;  // the last one set wins, as in the case
+  return found;
 }
 
 }  // namespace shipman::study_text

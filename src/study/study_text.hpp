@@ -1,11 +1,14 @@
 #pragma once
-// Small text helpers of the study module (private).
+// Small helpers of the study module's tables and texts (private): the summary's columns,
+// a case's values by name, CSV fields and file names, how a metric is shown.
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "shipman/model/ship.hpp"
+#include "shipman/study/results.hpp"
 
 namespace shipman::study_text {
 
@@ -23,5 +26,25 @@ struct Display {
   std::string unit;   ///< "ft", "deg/s", ...; "" for a plain number
 };
 Display display_of(const std::string& metric, const DisplayUnits& units);
+
+bool ends_with(std::string_view s, std::string_view suffix);
+
+/// A number as summary.csv writes it: the shortest text that reads back the same; "" for
+/// none.
+std::string number(double v);
+std::string number(const std::optional<double>& v);
+
+/// Keys of every input and every metric, in order of first appearance over the cases.
+struct Columns {
+  std::vector<std::string> inputs, metrics;
+};
+Columns columns(const StudyResults& r);
+
+/// The case's metric `name`; null when the case has none of that name.
+const std::optional<double>* find_metric(const CaseResult& c, const std::string& name);
+
+/// The case's input `key`, the last one set when it is set twice (as in the case); null
+/// when the case does not set it.
+const StudyInput* find_input(const CaseResult& c, const std::string& key);
 
 }  // namespace shipman::study_text
