@@ -146,6 +146,10 @@ set(SHIPMAN_PLOTS_SOURCES
   src/report/figure_files.cpp
   src/report/html_report.cpp
   src/report/prediction_outputs.cpp
+  src/study/study_figures.cpp
+  src/study/response_figures.cpp
+  src/study/study_overlays.cpp
+  src/study/study_html.cpp
   src/study/study_plots.cpp
 )
 
