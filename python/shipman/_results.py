@@ -88,14 +88,24 @@ class History(_Columns):
         })
 
 
+def _measures(text: str) -> dict:
+    """A run's object of results.json (JSON text from the library's own builder,
+    shipman/io/results_json.hpp), its "run" flattened to ``status`` and ``message``."""
+    data = json.loads(text)
+    run = data.pop("run")
+    data["status"] = run["status"]
+    data["message"] = run.get("message", "")
+    return data
+
+
 class _Run:
     """A run's measures as attributes (results.json's names), its status and its history."""
 
-    def __init__(self, data: dict):
-        data = dict(data)
-        history = data.pop("history", None)
+    def __init__(self, core: dict):
+        # {"measures": JSON text, "history": columns (absent for the turning-parameter table)}
+        self._measures = _measures(core["measures"])
+        history = core.get("history")
         self.history = History(history) if history is not None else None
-        self._measures = data
 
     def __getattr__(self, name):
         measures = self.__dict__.get("_measures", {})
@@ -219,11 +229,7 @@ class CrashStop(_Run):
     def __init__(self, core: dict):
         # results.json's crash_stop (without its history), its "run" flattened as the
         # other maneuvers' status and message.
-        data = json.loads(core["measures"])
-        run = data.pop("run")
-        data["status"] = run["status"]
-        data["message"] = run.get("message", "")
-        super().__init__(data)
+        super().__init__({"measures": core["measures"]})
         self.history = CrashStopHistory(core["history"])
 
     @property
@@ -300,7 +306,15 @@ class Prediction:
 
     @property
     def stability(self) -> dict:
-        return self._get("stability", self._core.stability)
+        """results.json's stability; sigma12_imag None when the roots are real (results.json leaves it out)."""
+        def make():
+            data = json.loads(self._core.stability())
+            if "sigma12_imag" in data:
+                return data
+            items = list(data.items())
+            at = list(data).index("sigma3") + 1  # where results.json puts it for complex roots
+            return dict(items[:at] + [("sigma12_imag", None)] + items[at:])
+        return self._get("stability", make)
 
     @property
     def turning_parameters(self):

@@ -1,8 +1,9 @@
 // Predictions (shipman.predict and the one-maneuver calls): what to run (Spec, in SI units
 // and radians as PredictionSpec is), the options as the CLI sets them, and the results:
-// the measures of every maneuver as dicts keyed as results.json keys them (units in the
-// names: _m, _s, _deg, _kn; docs/results.md), and the time histories as NumPy arrays that
-// view the Trajectory's samples without a copy, each holding the Prediction alive.
+// the measures of every maneuver as results.json's own objects (shipman/io/results_json.hpp),
+// as JSON text that python/shipman/_results.py reads (units in the names: _m, _s, _deg,
+// _kn; docs/results.md), and the time histories as NumPy arrays that view the
+// Trajectory's samples without a copy, each holding the Prediction alive.
 
 #include <cmath>
 #include <cstddef>
@@ -27,26 +28,9 @@ using Settings = std::vector<std::pair<std::string, std::string>>;
 using PredictionPtr = std::shared_ptr<Prediction>;
 using units::deg;
 
-/// A number as results.json writes it: None when not finite, no -0.
-py::object number(double v) {
-  if (!std::isfinite(v)) return py::none();
-  return py::float_(v == 0 ? 0.0 : v);
-}
-py::object number(const std::optional<double>& v, double scale = 1.0) { return v ? number(*v * scale) : py::none(); }
-py::object degrees(const std::optional<double>& v) { return v ? number(deg(*v)) : py::none(); }
-/// An angle given in degrees, as results.json writes it: 15, not 14.999999999999998.
-py::object given_degrees(double radians) { return number(std::round(deg(radians) * 1e9) / 1e9); }
-py::list numbers(const std::vector<double>& v, double scale = 1.0) {
-  py::list a;
-  for (double x : v) a.append(number(x * scale));
-  return a;
-}
-
-/// The run's outcome ("status") and, when it has one, its message, as results.json's "run".
-void add_run(py::dict& d, const RunResult& r) {
-  d["status"] = std::string(outcome_name(r.outcome));
-  d["message"] = r.message;
-}
+/// A run's object as results.json has it (shipman/io/results_json.hpp), as JSON text: the
+/// package reads it (python/shipman/_results.py), so that no key is restated here.
+py::str json_text(const nlohmann::ordered_json& j) { return py::str(j.dump()); }
 
 /// Read-only NumPy views of the double at byte `offset` of each of `samples` (stride
 /// sizeof(S)), whose base keeps `owner` alive.
@@ -91,62 +75,13 @@ py::dict history(const PredictionPtr& owner, const Trajectory& trajectory) {
   return h;
 }
 
-py::dict turning_row(const TurningResult& t) {
-  const TurningParameters& q = t.parameters;
-  py::dict row;
-  row["rudder_deg"] = given_degrees(q.rudder);
-  row["advance_90_m"] = number(q.advance_90);
-  row["transfer_90_m"] = number(q.transfer_90);
-  row["max_advance_m"] = number(q.max_advance);
-  row["tactical_diameter_m"] = number(q.tactical_diameter);
-  row["time_90_s"] = number(q.time_90);
-  row["time_180_s"] = number(q.time_180);
-  row["max_transfer_m"] = number(q.max_transfer);
-  row["steady_radius_m"] = number(q.steady_radius);
-  row["steady_drift_deg"] = degrees(q.steady_drift);
-  row["steady_speed_kn"] = number(q.steady_speed, 1.0 / units::kKnot);
-  add_run(row, t.run.result);
-  return row;
-}
-
-py::dict zigzag_dict(const ZigzagResult& z) {
-  py::dict o;
-  o["rudder_deg"] = given_degrees(z.run.spec.rudder);
-  o["heading_deg"] = given_degrees(z.run.spec.heading);
-  o["first_rudder_deg"] = given_degrees(z.run.spec.first_side * z.run.spec.rudder);
-  o["overshoots_deg"] = numbers(z.measures.overshoots, 1.0 / units::kDegree);
-  o["overshoot_times_s"] = numbers(z.measures.overshoot_times);
-  o["execute_times_s"] = numbers(z.run.execute_times);
-  o["reach_times_s"] = numbers(z.measures.reach_times);
-  o["period_s"] = number(z.measures.period);
-  add_run(o, z.run.result);
-  return o;
-}
-
-py::list spiral_steps(const SpiralResult& spiral) {
-  py::list steps;
-  for (const SpiralPoint& s : spiral.points) {
-    py::dict row;
-    row["rudder_deg"] = given_degrees(s.rudder);
-    row["steady_yaw_rate_deg_s"] = number(deg(s.steady_yaw_rate));
-    row["time_to_steady_s"] = number(s.time_to_steady);
-    row["speed_kn"] = number(s.speed / units::kKnot);
-    row["drift_deg"] = number(deg(s.drift));
-    row["radius_m"] = number(s.radius);
-    row["steady"] = s.steady;
-    steps.append(row);
-  }
-  return steps;
-}
-
-py::dict pull_out_dict(const PullOutResult& r) {
-  py::dict o;
-  o["rudder_deg"] = given_degrees(r.run.rudder);
-  o["release_time_s"] = number(r.run.t_release);
-  o["release_yaw_rate_deg_s"] = number(deg(r.measures.release_yaw_rate));
-  o["residual_yaw_rate_deg_s"] = number(deg(r.measures.residual_yaw_rate));
-  add_run(o, r.run.result);
-  return o;
+/// {"measures": JSON text, "history": columns}: a run of `trajectory`, as the package's
+/// result objects take it.
+py::dict run_dict(const nlohmann::ordered_json& measures, const PredictionPtr& owner, const Trajectory& trajectory) {
+  py::dict d;
+  d["measures"] = json_text(measures);
+  d["history"] = history(owner, trajectory);
+  return d;
 }
 
 /// The crash stop's samples as columns [SI, radians], read-only NumPy views as history()
@@ -177,35 +112,6 @@ py::dict crash_stop_history(const PredictionPtr& owner, const CrashStopRun& run)
   for (const CrashStopSample& s : samples) phases.append(std::string(engine_phase_name(s.phase)));
   h["engine_phase"] = phases;
   return h;
-}
-
-py::list reverse_points(const ReverseSpiralRun& run) {
-  py::list points;
-  for (const ReversePoint& r : run.points) {
-    py::dict o;
-    o["commanded_yaw_rate_deg_s"] = number(std::round(deg(r.commanded_yaw_rate) * 1e9) / 1e9);
-    o["mean_yaw_rate_deg_s"] = number(deg(r.mean_yaw_rate));
-    o["mean_rudder_deg"] = number(deg(r.mean_rudder));
-    o["speed_kn"] = number(r.speed / units::kKnot);
-    o["time_s"] = number(r.time);
-    o["steady"] = r.steady;
-    o["rudder_limited"] = r.rudder_limited;
-    points.append(o);
-  }
-  return points;
-}
-
-py::dict stability_dict(const Stability& s) {
-  py::dict o;
-  o["C"] = number(s.C);
-  o["sigma1"] = number(s.sigma1);
-  o["sigma2"] = number(s.sigma2);
-  o["sigma3"] = number(s.sigma3);
-  o["sigma12_imag"] = s.complex_roots ? number(s.sigma_imag) : py::none();
-  o["r_delta_slope_deg_s_per_deg"] = number(s.r_delta_slope);
-  o["neutral_rudder_deg"] = number(deg(s.neutral_rudder));
-  o["stable"] = s.stable();
-  return o;
 }
 
 bool is_option(const ShipSetting& s) { return s.key.compare(0, 8, "options.") == 0; }
@@ -273,61 +179,53 @@ void bind_prediction(py::module_& m) {
       .def_property_readonly("approach_speed_m_s", [](const Prediction& p) { return p.ship.approach_speed; })
       .def_property_readonly("imperial", [](const Prediction& p) { return p.ship.display.imperial; })
       .def_property_readonly("shipman_version", [](const Prediction& p) { return p.provenance.shipman_version; })
-      .def("stability", [](const Prediction& p) { return stability_dict(p.stability); })
+      .def("stability", [](const Prediction& p) { return json_text(stability_json(p.stability)); },
+           "results.json's stability (JSON text)")
       .def("turning_parameters",
            [](const Prediction& p) {
              py::list rows;
-             for (const TurningResult& t : p.turning_parameters) rows.append(turning_row(t));
+             for (const TurningResult& t : p.turning_parameters) {
+               py::dict d;
+               d["measures"] = json_text(turning_parameters_json(t));
+               rows.append(d);
+             }
              return rows;
-           })
+           },
+           "[{\"measures\": a row of results.json's turning_parameters (JSON text)}]")
       .def("turning_circles",
            [](const PredictionPtr& p) {
              py::list out;
-             for (const TurningResult& t : p->turning_circles) {
-               py::dict d = turning_row(t);
-               d["history"] = history(p, t.run.trajectory);
-               out.append(d);
-             }
+             for (const TurningResult& t : p->turning_circles)
+               out.append(run_dict(turning_parameters_json(t), p, t.run.trajectory));
              return out;
-           })
+           },
+           "[{\"measures\": the turn's row as in turning_parameters (JSON text), \"history\": columns}]")
       .def("zigzags",
            [](const PredictionPtr& p) {
              py::list out;
-             for (const ZigzagResult& z : p->zigzags) {
-               py::dict d = zigzag_dict(z);
-               d["history"] = history(p, z.run.trajectory);
-               out.append(d);
-             }
+             for (const ZigzagResult& z : p->zigzags) out.append(run_dict(zigzag_json(z), p, z.run.trajectory));
              return out;
-           })
+           },
+           "[{\"measures\": results.json's zig-zag without its history (JSON text), \"history\": columns}]")
       .def("spiral",
            [](const PredictionPtr& p) -> py::object {
              if (!p->spiral) return py::none();
-             py::dict d;
-             d["steps"] = spiral_steps(*p->spiral);
-             add_run(d, p->spiral->run.result);
-             d["history"] = history(p, p->spiral->run.trajectory);
-             return d;
-           })
+             return run_dict(spiral_json(*p->spiral), p, p->spiral->run.trajectory);
+           },
+           "None, or {\"measures\": results.json's spiral (JSON text), \"history\": columns}")
       .def("pull_outs",
            [](const PredictionPtr& p) {
              py::list out;
-             for (const PullOutResult& r : p->pull_outs) {
-               py::dict d = pull_out_dict(r);
-               d["history"] = history(p, r.run.trajectory);
-               out.append(d);
-             }
+             for (const PullOutResult& r : p->pull_outs) out.append(run_dict(pull_out_json(r), p, r.run.trajectory));
              return out;
-           })
+           },
+           "[{\"measures\": results.json's pull-out without its history (JSON text), \"history\": columns}]")
       .def("reverse_spiral",
            [](const PredictionPtr& p) -> py::object {
              if (!p->reverse_spiral) return py::none();
-             py::dict d;
-             d["points"] = reverse_points(*p->reverse_spiral);
-             add_run(d, p->reverse_spiral->result);
-             d["history"] = history(p, p->reverse_spiral->trajectory);
-             return d;
-           })
+             return run_dict(reverse_spiral_json(*p->reverse_spiral), p, p->reverse_spiral->trajectory);
+           },
+           "None, or {\"measures\": results.json's reverse_spiral (JSON text), \"history\": columns}")
       .def("crash_stop",
            [](const PredictionPtr& p) -> py::object {
              if (!p->crash_stop || !p->ship.stopping) return py::none();

@@ -1,6 +1,8 @@
 #include "shipman/io/results_json.hpp"
 
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "shipman/core/units.hpp"
 #include "shipman/io/crash_stop_history.hpp"
@@ -233,245 +235,269 @@ ordered_json history_json(const Trajectory& trajectory, const PredictionOptions&
   return rows;
 }
 
+ordered_json stability_json(const Stability& s) {
+  ordered_json o;
+  o["C"] = number(s.C);
+  o["sigma1"] = number(s.sigma1);
+  o["sigma2"] = number(s.sigma2);
+  o["sigma3"] = number(s.sigma3);
+  if (s.complex_roots) o["sigma12_imag"] = number(s.sigma_imag);
+  o["r_delta_slope_deg_s_per_deg"] = number(s.r_delta_slope);
+  o["neutral_rudder_deg"] = number(deg(s.neutral_rudder));
+  o["stable"] = s.stable();
+  return o;
+}
+
+ordered_json turning_parameters_json(const TurningResult& t) {
+  const TurningParameters& q = t.parameters;
+  ordered_json row;
+  row["rudder_deg"] = given_degrees(q.rudder);
+  row["advance_90_m"] = number(q.advance_90);
+  row["transfer_90_m"] = number(q.transfer_90);
+  row["max_advance_m"] = number(q.max_advance);
+  row["tactical_diameter_m"] = number(q.tactical_diameter);
+  row["time_90_s"] = number(q.time_90);
+  row["time_180_s"] = number(q.time_180);
+  row["max_transfer_m"] = number(q.max_transfer);
+  row["steady_radius_m"] = number(q.steady_radius);
+  row["steady_drift_deg"] = degrees(q.steady_drift);
+  row["steady_speed_kn"] = number(q.steady_speed, 1.0 / units::kKnot);
+  row["run"] = run_status(t.run.result);
+  return row;
+}
+
+ordered_json zigzag_json(const ZigzagResult& z) {
+  ordered_json o = zigzag_json_head(z);
+  o["overshoot_times_s"] = numbers(z.measures.overshoot_times);
+  o["execute_times_s"] = numbers(z.run.execute_times);
+  o["reach_times_s"] = numbers(z.measures.reach_times);
+  o["period_s"] = number(z.measures.period);
+  o["run"] = run_status(z.run.result);
+  return o;
+}
+
+ordered_json spiral_json(const SpiralResult& spiral) {
+  ordered_json steps = ordered_json::array();
+  for (const SpiralPoint& s : spiral.points) {
+    ordered_json row;
+    row["rudder_deg"] = given_degrees(s.rudder);
+    row["steady_yaw_rate_deg_s"] = number(deg(s.steady_yaw_rate));
+    row["time_to_steady_s"] = number(s.time_to_steady);
+    row["speed_kn"] = number(s.speed / units::kKnot);
+    row["drift_deg"] = number(deg(s.drift));
+    row["radius_m"] = number(s.radius);
+    row["steady"] = s.steady;
+    steps.push_back(std::move(row));
+  }
+  ordered_json o;
+  o["steps"] = steps;
+  // Each step's own end is in "steady"; the spiral as a whole completed unless it failed.
+  o["run"] = run_status(spiral.run.result);
+  return o;
+}
+
+ordered_json pull_out_json(const PullOutResult& r) {
+  ordered_json o;
+  o["rudder_deg"] = given_degrees(r.run.rudder);
+  o["release_time_s"] = number(r.run.t_release);
+  o["release_yaw_rate_deg_s"] = number(deg(r.measures.release_yaw_rate));
+  o["residual_yaw_rate_deg_s"] = number(deg(r.measures.residual_yaw_rate));
+  o["run"] = run_status(r.run.result);
+  return o;
+}
+
+ordered_json reverse_spiral_json(const ReverseSpiralRun& run) {
+  ordered_json points = ordered_json::array();
+  for (const ReversePoint& r : run.points) {
+    ordered_json o;
+    o["commanded_yaw_rate_deg_s"] = number(std::round(deg(r.commanded_yaw_rate) * 1e9) / 1e9);
+    o["mean_yaw_rate_deg_s"] = number(deg(r.mean_yaw_rate));
+    o["mean_rudder_deg"] = number(deg(r.mean_rudder));
+    o["speed_kn"] = number(r.speed / units::kKnot);
+    o["time_s"] = number(r.time);
+    o["steady"] = r.steady;
+    o["rudder_limited"] = r.rudder_limited;
+    points.push_back(std::move(o));
+  }
+  ordered_json o;
+  o["points"] = points;
+  o["run"] = run_status(run.result);
+  return o;
+}
+
+namespace {
+
+/// The integrator and its settings, as "provenance" and "options" both give them.
+void integrator_json(ordered_json& o, const IntegratorOptions& integrator) {
+  o["integrator"] = name_of(integrator.kind);
+  if (integrator.kind == IntegratorKind::Classic) {
+    o["step_s"] = integrator.classic_step;
+  } else {
+    o["rel_tol"] = integrator.rel_tol;
+    o["abs_tol"] = integrator.abs_tol;
+    o["max_step_s"] = integrator.max_step;
+  }
+}
+
+/// "provenance" (docs/results.md section 3.0): nulls for what is not known.
+ordered_json provenance_json(const Prediction& p) {
+  const Provenance& v = p.provenance;
+  const auto text = [](const std::string& s) { return s.empty() ? ordered_json() : ordered_json(s); };
+  ordered_json o;
+  o["shipman_version"] = v.shipman_version;
+  o["date_utc"] = v.date_utc;
+  o["ship_file"] = text(v.input_file);
+  o["ship_file_sha256"] = text(v.input_sha256);
+  o["command_line"] = text(v.command_line);
+  integrator_json(o, p.options.integrator);
+  return o;
+}
+
+ordered_json options_json(const Prediction& p) {
+  ordered_json o;
+  integrator_json(o, p.options.integrator);
+  o["speed_scaling"] = name_of(p.ship.scaling);
+  o["open_water_interpolation"] = name_of(p.options.interpolation);
+  o["events"] = name_of(p.options.events);
+  o["printed_distances"] = name_of(p.options.printed_distances);
+  o["history_interval_s"] = p.options.history.interval;
+  o["reverse_spiral_history_interval_s"] = p.options.history.reverse_spiral_interval;
+  o["initial_condition"] = name_of(p.initial_condition);
+  o["initial_rudder_deg"] = number(deg(p.initial_rudder));
+  o["initial_drift_deg"] = number(deg(p.initial_state.drift()));
+  o["steering_model"] = name_of(p.ship.steering.model);
+  return o;
+}
+
+ordered_json ship_json(const Prediction& p, const HullModel& hull) {
+  const MmgModel* mmg = hull.mmg();
+  ordered_json s;
+  s["length_between_perpendiculars_m"] = number(p.ship.particulars.length_between_perpendiculars);
+  s["beam_m"] = number(p.ship.particulars.beam);
+  s["approach_speed_m_s"] = number(p.ship.approach_speed);
+  s["approach_speed_kn"] = number(p.ship.approach_speed / units::kKnot);
+  s["rudder_rate_deg_s"] = given_degrees(p.ship.steering.rate);
+  s["rudder_time_lag_s"] = number(p.ship.steering.time_lag);
+  s["max_rudder_deg"] = given_degrees(p.ship.steering.max_angle);
+  // How the model is made (docs/ship-file.md: [model], [propulsion], [rudder]); an MMG
+  // ship carries its rigid body apart and its own propeller and rudder (docs/results.md).
+  s["rigid_body"] = mmg ? "separate" : name_of(p.ship.rigid_body.terms);
+  s["surge_force"] = mmg                            ? "mmg"
+                     : p.ship.propulsion            ? "fit"
+                     : p.ship.forms.thrust_polynomial ? "thrust_polynomial"
+                                                      : "given";
+  s["rudder_inflow"] = mmg ? "mmg" : p.ship.forms.slipstream ? "slipstream" : "ship";
+  s["approach_revolutions_rev_s"] =
+      p.xfit ? number(p.xfit->n0)
+      : (mmg || p.ship.forms.thrust_polynomial) ? number(hull.approach_revolutions())
+                                                : ordered_json(nullptr);
+  s["model"] = mmg ? "mmg" : "abkowitz";
+  s["coefficients_kind"] = mmg ? "linear_derivatives" : "model";
+  return s;
+}
+
+ordered_json xfit_json(const XFitResult& x) {
+  ordered_json f;
+  f["XU"] = number(x.XU);
+  f["XUU"] = number(x.XUU);
+  f["XUUU"] = number(x.XUUU);
+  f["X0"] = number(x.X0);
+  f["n0_rpm"] = x.n0 * 60;
+  f["J0"] = x.J0;
+  f["interpolation"] = name_of(x.interpolation);
+  ordered_json rows = ordered_json::array();
+  for (const XFitRow& r : x.rows) {
+    ordered_json row;
+    row["speed_kn"] = number(r.speed / units::kKnot);
+    row["ehp_kW"] = number(r.effective_power / 1000.0);
+    row["resistance_N"] = number(r.resistance);
+    row["thrust_N"] = number(r.thrust);
+    row["torque_Nm"] = number(r.torque);
+    row["rpm"] = number(r.revolutions * 60);
+    row["J"] = number(r.advance_ratio);
+    row["x_force_N"] = number(r.x_force);
+    row["du"] = number(r.du);
+    row["x_prime"] = number(r.x_prime);
+    row["x_prime_faired"] = number(r.x_prime_faired);
+    rows.push_back(std::move(row));
+  }
+  f["rows"] = rows;
+  return f;
+}
+
+/// The coefficients as used; for an MMG ship, which has no expansion, its linear
+/// derivatives on the approach course, those the stability is computed from
+/// (ship.coefficients_kind = "linear_derivatives").
+ordered_json coefficients_json(const Prediction& p, const HullModel& hull) {
+  ordered_json c;
+  if (hull.mmg()) {
+    using enum Coef;
+    const Coefficients d = hull.linear_derivatives();
+    for (const Coef k : {XUDOT, XU, YVDOT, YRDOT, YV, YR, YD, NVDOT, NRDOT, NV, NR, ND})
+      c[monomial_name(monomial_of(k))] = number(d[k]);
+  } else {
+    for (const auto& column : p.coefficients.report_columns())
+      for (const Monomial& m : column) c[monomial_name(m)] = number(p.coefficients.get(m));
+  }
+  return c;
+}
+
+/// A list of the runs' objects (`each`), each with its history added.
+template <class Result, class Each>
+ordered_json with_histories(const std::vector<Result>& results, const PredictionOptions& options, Each each) {
+  ordered_json list = ordered_json::array();
+  for (const Result& r : results) {
+    auto [o, trajectory] = each(r);
+    o["history"] = history_json(*trajectory, options);
+    list.push_back(std::move(o));
+  }
+  return list;
+}
+
+/// The pull-outs with their histories, and the verdict of the first turn to port and
+/// turn to starboard that both completed.
+void pull_outs_json(ordered_json& j, const Prediction& p) {
+  j["pull_outs"] = with_histories(p.pull_outs, p.options, [](const PullOutResult& r) {
+    return std::pair{pull_out_json(r), &r.run.trajectory};
+  });
+  const auto pairs = opposite_pull_outs(p.pull_outs);
+  j["pull_out_stable"] = pairs.empty() ? ordered_json(nullptr)
+                                       : ordered_json(pull_out_stable(p.pull_outs[pairs[0].first].measures,
+                                                                      p.pull_outs[pairs[0].second].measures));
+}
+
+}  // namespace
+
 ordered_json results_json(const Prediction& p) {
   const HullModel hull = prediction_model(p);
   const MmgModel* mmg = hull.mmg();
   ordered_json j;
   j["shipman_results_version"] = 1;
-  {
-    const Provenance& v = p.provenance;
-    ordered_json o;
-    o["shipman_version"] = v.shipman_version;
-    o["date_utc"] = v.date_utc;
-    o["ship_file"] = v.input_file.empty() ? ordered_json() : ordered_json(v.input_file);
-    o["ship_file_sha256"] = v.input_sha256.empty() ? ordered_json() : ordered_json(v.input_sha256);
-    o["command_line"] = v.command_line.empty() ? ordered_json() : ordered_json(v.command_line);
-    o["integrator"] = name_of(p.options.integrator.kind);
-    if (p.options.integrator.kind == IntegratorKind::Classic) {
-      o["step_s"] = p.options.integrator.classic_step;
-    } else {
-      o["rel_tol"] = p.options.integrator.rel_tol;
-      o["abs_tol"] = p.options.integrator.abs_tol;
-      o["max_step_s"] = p.options.integrator.max_step;
-    }
-    j["provenance"] = o;
-  }
+  j["provenance"] = provenance_json(p);
   j["title"] = p.ship.title;
   j["identification"] = p.ship.identification;
-  {
-    ordered_json o;
-    o["integrator"] = name_of(p.options.integrator.kind);
-    if (p.options.integrator.kind == IntegratorKind::Classic) {
-      o["step_s"] = p.options.integrator.classic_step;
-    } else {
-      o["rel_tol"] = p.options.integrator.rel_tol;
-      o["abs_tol"] = p.options.integrator.abs_tol;
-      o["max_step_s"] = p.options.integrator.max_step;
-    }
-    o["speed_scaling"] = name_of(p.ship.scaling);
-    o["open_water_interpolation"] = name_of(p.options.interpolation);
-    o["events"] = name_of(p.options.events);
-    o["printed_distances"] = name_of(p.options.printed_distances);
-    o["history_interval_s"] = p.options.history.interval;
-    o["reverse_spiral_history_interval_s"] = p.options.history.reverse_spiral_interval;
-    o["initial_condition"] = name_of(p.initial_condition);
-    o["initial_rudder_deg"] = number(deg(p.initial_rudder));
-    o["initial_drift_deg"] = number(deg(p.initial_state.drift()));
-    o["steering_model"] = name_of(p.ship.steering.model);
-    j["options"] = o;
-  }
-  {
-    ordered_json s;
-    s["length_between_perpendiculars_m"] = number(p.ship.particulars.length_between_perpendiculars);
-    s["beam_m"] = number(p.ship.particulars.beam);
-    s["approach_speed_m_s"] = number(p.ship.approach_speed);
-    s["approach_speed_kn"] = number(p.ship.approach_speed / units::kKnot);
-    s["rudder_rate_deg_s"] = given_degrees(p.ship.steering.rate);
-    s["rudder_time_lag_s"] = number(p.ship.steering.time_lag);
-    s["max_rudder_deg"] = given_degrees(p.ship.steering.max_angle);
-    // How the model is made (docs/ship-file.md: [model], [propulsion], [rudder]); an MMG
-    // ship carries its rigid body apart and its own propeller and rudder (docs/results.md).
-    s["rigid_body"] = mmg ? "separate" : name_of(p.ship.rigid_body.terms);
-    s["surge_force"] = mmg                            ? "mmg"
-                       : p.ship.propulsion            ? "fit"
-                       : p.ship.forms.thrust_polynomial ? "thrust_polynomial"
-                                                        : "given";
-    s["rudder_inflow"] = mmg ? "mmg" : p.ship.forms.slipstream ? "slipstream" : "ship";
-    s["approach_revolutions_rev_s"] =
-        p.xfit ? number(p.xfit->n0)
-        : (mmg || p.ship.forms.thrust_polynomial) ? number(hull.approach_revolutions())
-                                                  : ordered_json(nullptr);
-    s["model"] = mmg ? "mmg" : "abkowitz";
-    s["coefficients_kind"] = mmg ? "linear_derivatives" : "model";
-    j["ship"] = s;
-  }
-  if (p.xfit) {
-    const XFitResult& x = *p.xfit;
-    ordered_json f;
-    f["XU"] = number(x.XU);
-    f["XUU"] = number(x.XUU);
-    f["XUUU"] = number(x.XUUU);
-    f["X0"] = number(x.X0);
-    f["n0_rpm"] = x.n0 * 60;
-    f["J0"] = x.J0;
-    f["interpolation"] = name_of(x.interpolation);
-    ordered_json rows = ordered_json::array();
-    for (const XFitRow& r : x.rows) {
-      ordered_json row;
-      row["speed_kn"] = number(r.speed / units::kKnot);
-      row["ehp_kW"] = number(r.effective_power / 1000.0);
-      row["resistance_N"] = number(r.resistance);
-      row["thrust_N"] = number(r.thrust);
-      row["torque_Nm"] = number(r.torque);
-      row["rpm"] = number(r.revolutions * 60);
-      row["J"] = number(r.advance_ratio);
-      row["x_force_N"] = number(r.x_force);
-      row["du"] = number(r.du);
-      row["x_prime"] = number(r.x_prime);
-      row["x_prime_faired"] = number(r.x_prime_faired);
-      rows.push_back(std::move(row));
-    }
-    f["rows"] = rows;
-    j["xfit"] = f;
-  } else {
-    j["xfit"] = nullptr;
-  }
+  j["options"] = options_json(p);
+  j["ship"] = ship_json(p, hull);
+  j["xfit"] = p.xfit ? xfit_json(*p.xfit) : ordered_json(nullptr);
   j["mmg"] = mmg ? mmg_json(*mmg) : ordered_json(nullptr);
   j["self_propulsion"] = mmg ? self_propulsion_json(*mmg) : ordered_json(nullptr);
-  if (mmg) {
-    // The MMG model has no expansion: its linear derivatives on the approach course, those
-    // the stability is computed from (ship.coefficients_kind = "linear_derivatives").
-    using enum Coef;
-    const Coefficients d = hull.linear_derivatives();
+  j["coefficients"] = coefficients_json(p, hull);
+  j["stability"] = stability_json(p.stability);
+  ordered_json rows = ordered_json::array();
+  for (const TurningResult& t : p.turning_parameters) rows.push_back(turning_parameters_json(t));
+  j["turning_parameters"] = rows;
+  j["turning_circles"] = with_histories(p.turning_circles, p.options, [](const TurningResult& t) {
     ordered_json c;
-    for (const Coef k : {XUDOT, XU, YVDOT, YRDOT, YV, YR, YD, NVDOT, NRDOT, NV, NR, ND})
-      c[monomial_name(monomial_of(k))] = number(d[k]);
-    j["coefficients"] = c;
-  } else {
-    ordered_json c;
-    for (const auto& column : p.coefficients.report_columns())
-      for (const Monomial& m : column) c[monomial_name(m)] = number(p.coefficients.get(m));
-    j["coefficients"] = c;
-  }
-  {
-    const Stability& s = p.stability;
-    ordered_json o;
-    o["C"] = number(s.C);
-    o["sigma1"] = number(s.sigma1);
-    o["sigma2"] = number(s.sigma2);
-    o["sigma3"] = number(s.sigma3);
-    if (s.complex_roots) o["sigma12_imag"] = number(s.sigma_imag);
-    o["r_delta_slope_deg_s_per_deg"] = number(s.r_delta_slope);
-    o["neutral_rudder_deg"] = number(deg(s.neutral_rudder));
-    o["stable"] = s.stable();
-    j["stability"] = o;
-  }
-  {
-    ordered_json rows = ordered_json::array();
-    for (const TurningResult& t : p.turning_parameters) {
-      const TurningParameters& q = t.parameters;
-      ordered_json row;
-      row["rudder_deg"] = given_degrees(q.rudder);
-      row["advance_90_m"] = number(q.advance_90);
-      row["transfer_90_m"] = number(q.transfer_90);
-      row["max_advance_m"] = number(q.max_advance);
-      row["tactical_diameter_m"] = number(q.tactical_diameter);
-      row["time_90_s"] = number(q.time_90);
-      row["time_180_s"] = number(q.time_180);
-      row["max_transfer_m"] = number(q.max_transfer);
-      row["steady_radius_m"] = number(q.steady_radius);
-      row["steady_drift_deg"] = degrees(q.steady_drift);
-      row["steady_speed_kn"] = number(q.steady_speed, 1.0 / units::kKnot);
-      row["run"] = run_status(t.run.result);
-      rows.push_back(std::move(row));
-    }
-    j["turning_parameters"] = rows;
-  }
-  {
-    ordered_json circles = ordered_json::array();
-    for (const TurningResult& t : p.turning_circles) {
-      ordered_json c;
-      c["rudder_deg"] = given_degrees(t.run.command);
-      c["run"] = run_status(t.run.result);
-      c["history"] = history_json(t.run.trajectory, p.options);
-      circles.push_back(std::move(c));
-    }
-    j["turning_circles"] = circles;
-  }
-  {
-    ordered_json zz = ordered_json::array();
-    for (const ZigzagResult& z : p.zigzags) {
-      ordered_json o = zigzag_json_head(z);
-      o["overshoot_times_s"] = numbers(z.measures.overshoot_times);
-      o["execute_times_s"] = numbers(z.run.execute_times);
-      o["reach_times_s"] = numbers(z.measures.reach_times);
-      o["period_s"] = number(z.measures.period);
-      o["run"] = run_status(z.run.result);
-      o["history"] = history_json(z.run.trajectory, p.options);
-      zz.push_back(std::move(o));
-    }
-    j["zigzags"] = zz;
-  }
-  if (p.spiral) {
-    ordered_json steps = ordered_json::array();
-    for (const SpiralPoint& s : p.spiral->points) {
-      ordered_json row;
-      row["rudder_deg"] = given_degrees(s.rudder);
-      row["steady_yaw_rate_deg_s"] = number(deg(s.steady_yaw_rate));
-      row["time_to_steady_s"] = number(s.time_to_steady);
-      row["speed_kn"] = number(s.speed / units::kKnot);
-      row["drift_deg"] = number(deg(s.drift));
-      row["radius_m"] = number(s.radius);
-      row["steady"] = s.steady;
-      steps.push_back(std::move(row));
-    }
-    ordered_json s;
-    s["steps"] = steps;
-    // Each step's own end is in "steady"; the spiral as a whole completed unless it failed.
-    s["run"] = run_status(p.spiral->run.result);
-    j["spiral"] = s;
-  } else {
-    j["spiral"] = nullptr;
-  }
-  {
-    ordered_json pulls = ordered_json::array();
-    for (const PullOutResult& r : p.pull_outs) {
-      ordered_json o;
-      o["rudder_deg"] = given_degrees(r.run.rudder);
-      o["release_time_s"] = number(r.run.t_release);
-      o["release_yaw_rate_deg_s"] = number(deg(r.measures.release_yaw_rate));
-      o["residual_yaw_rate_deg_s"] = number(deg(r.measures.residual_yaw_rate));
-      o["run"] = run_status(r.run.result);
-      o["history"] = history_json(r.run.trajectory, p.options);
-      pulls.push_back(std::move(o));
-    }
-    j["pull_outs"] = pulls;
-    // The verdict of the first turn to port and turn to starboard that both completed.
-    const auto pairs = opposite_pull_outs(p.pull_outs);
-    j["pull_out_stable"] = pairs.empty() ? ordered_json(nullptr)
-                                         : ordered_json(pull_out_stable(p.pull_outs[pairs[0].first].measures,
-                                                                        p.pull_outs[pairs[0].second].measures));
-  }
-  if (p.reverse_spiral) {
-    ordered_json points = ordered_json::array();
-    for (const ReversePoint& r : p.reverse_spiral->points) {
-      ordered_json o;
-      o["commanded_yaw_rate_deg_s"] = number(std::round(deg(r.commanded_yaw_rate) * 1e9) / 1e9);
-      o["mean_yaw_rate_deg_s"] = number(deg(r.mean_yaw_rate));
-      o["mean_rudder_deg"] = number(deg(r.mean_rudder));
-      o["speed_kn"] = number(r.speed / units::kKnot);
-      o["time_s"] = number(r.time);
-      o["steady"] = r.steady;
-      o["rudder_limited"] = r.rudder_limited;
-      points.push_back(std::move(o));
-    }
-    ordered_json o;
-    o["points"] = points;
-    o["run"] = run_status(p.reverse_spiral->result);
-    j["reverse_spiral"] = o;
-  } else {
-    j["reverse_spiral"] = nullptr;
-  }
+    c["rudder_deg"] = given_degrees(t.run.command);
+    c["run"] = run_status(t.run.result);
+    return std::pair{c, &t.run.trajectory};
+  });
+  j["zigzags"] = with_histories(p.zigzags, p.options, [](const ZigzagResult& z) {
+    return std::pair{zigzag_json(z), &z.run.trajectory};
+  });
+  j["spiral"] = p.spiral ? spiral_json(*p.spiral) : ordered_json(nullptr);
+  pull_outs_json(j, p);
+  j["reverse_spiral"] = p.reverse_spiral ? reverse_spiral_json(*p.reverse_spiral) : ordered_json(nullptr);
   j["crash_stop"] = p.crash_stop && p.ship.stopping
                         ? crash_stop_json(*p.crash_stop, *p.ship.stopping,
                                           p.ship.particulars.length_between_perpendiculars,

@@ -12,8 +12,33 @@ namespace shipman {
 nlohmann::ordered_json results_json(const Prediction& p);
 
 /// One history row per sample: t_s, rudder_deg, advance_m, transfer_m, speed_kn,
-/// heading_deg, yaw_rate_deg_s, drift_deg.
-nlohmann::ordered_json history_json(const Trajectory& trajectory);
+/// heading_deg, yaw_rate_deg_s, drift_deg; sampled as `options.history` says
+/// (docs/results.md section 5).
+nlohmann::ordered_json history_json(const Trajectory& trajectory, const PredictionOptions& options);
+
+// The objects results.json is built of (docs/results.md sections 3.5 to 3.11), each as
+// results.json has it, so that the Python package's results are the same
+// (python/src/prediction_binding.cpp). "run" is the run's status and, when it has one,
+// its message (section 4).
+
+/// "stability": C, sigma1..3 (sigma12_imag only when the roots are complex), the slope
+/// dr/d(delta), the neutral rudder and the verdict.
+nlohmann::ordered_json stability_json(const Stability& stability);
+
+/// One row of "turning_parameters": the turn's measures and its run.
+nlohmann::ordered_json turning_parameters_json(const TurningResult& turn);
+
+/// One of "zigzags" without its history: the orders, the measures and the run.
+nlohmann::ordered_json zigzag_json(const ZigzagResult& zigzag);
+
+/// "spiral": its steps and the run.
+nlohmann::ordered_json spiral_json(const SpiralResult& spiral);
+
+/// One of "pull_outs" without its history: the release and residual yaw rates and the run.
+nlohmann::ordered_json pull_out_json(const PullOutResult& pull_out);
+
+/// "reverse_spiral": its points and the run.
+nlohmann::ordered_json reverse_spiral_json(const ReverseSpiralRun& run);
 
 /// The "imo" section: L, V, L/V, the verdict, each criterion (value, limit, margin,
 /// verdict, note) and the measures of the maneuvers it was judged on.
