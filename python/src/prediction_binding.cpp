@@ -134,9 +134,8 @@ PredictionPtr run_predict(const LoadedShip& ship, const PredictionSpec& spec, bo
   return std::make_shared<Prediction>(run_prediction(request));
 }
 
-}  // namespace
-
-void bind_prediction(py::module_& m) {
+/// What to predict: the spec and its parts (PredictionSpec), the standard set and a ship's.
+void bind_spec(py::module_& m) {
   py::class_<ZigzagSpec>(m, "ZigzagSpec", "A zig-zag: rudder and heading [rad], first side (+1 port, -1 starboard), duration [s]")
       .def(py::init<>())
       .def_readwrite("rudder", &ZigzagSpec::rudder)
@@ -169,18 +168,12 @@ void bind_prediction(py::module_& m) {
   m.def("standard_1965_spec", &standard_1965_spec, "The standard set (PredictionSpec standard_1965_spec())");
   m.def("ship_maneuvers", [](const LoadedShip& s) { return s.file->maneuvers; },
         "The ship file's [maneuvers], or the standard set when it has none");
+}
 
-  py::class_<Prediction, PredictionPtr>(m, "Prediction", "A prediction's results (shipman::Prediction)")
-      .def_property_readonly("title", [](const Prediction& p) { return p.ship.title; })
-      .def_property_readonly("warnings", [](const Prediction& p) { return p.warnings; })
-      .def_property_readonly("initial_rudder_deg", [](const Prediction& p) { return deg(p.initial_rudder); })
-      .def_property_readonly("length_m", [](const Prediction& p) { return p.ship.particulars.length_between_perpendiculars; })
-      .def_property_readonly("beam_m", [](const Prediction& p) { return p.ship.particulars.beam; })
-      .def_property_readonly("approach_speed_m_s", [](const Prediction& p) { return p.ship.approach_speed; })
-      .def_property_readonly("imperial", [](const Prediction& p) { return p.ship.display.imperial; })
-      .def_property_readonly("shipman_version", [](const Prediction& p) { return p.provenance.shipman_version; })
-      .def("stability", [](const Prediction& p) { return json_text(stability_json(p.stability)); },
-           "results.json's stability (JSON text)")
+/// The maneuvers' results of a Prediction: each run's measures (results.json's object, JSON
+/// text) and its history (NumPy views).
+void bind_maneuver_results(py::class_<Prediction, PredictionPtr>& prediction) {
+  prediction
       .def("turning_parameters",
            [](const Prediction& p) {
              py::list rows;
@@ -225,7 +218,26 @@ void bind_prediction(py::module_& m) {
              if (!p->reverse_spiral) return py::none();
              return run_dict(reverse_spiral_json(*p->reverse_spiral), p, p->reverse_spiral->trajectory);
            },
-           "None, or {\"measures\": results.json's reverse_spiral (JSON text), \"history\": columns}")
+           "None, or {\"measures\": results.json's reverse_spiral (JSON text), \"history\": columns}");
+}
+
+}  // namespace
+
+void bind_prediction(py::module_& m) {
+  bind_spec(m);
+  py::class_<Prediction, PredictionPtr> prediction(m, "Prediction", "A prediction's results (shipman::Prediction)");
+  bind_maneuver_results(prediction);
+  prediction
+      .def_property_readonly("title", [](const Prediction& p) { return p.ship.title; })
+      .def_property_readonly("warnings", [](const Prediction& p) { return p.warnings; })
+      .def_property_readonly("initial_rudder_deg", [](const Prediction& p) { return deg(p.initial_rudder); })
+      .def_property_readonly("length_m", [](const Prediction& p) { return p.ship.particulars.length_between_perpendiculars; })
+      .def_property_readonly("beam_m", [](const Prediction& p) { return p.ship.particulars.beam; })
+      .def_property_readonly("approach_speed_m_s", [](const Prediction& p) { return p.ship.approach_speed; })
+      .def_property_readonly("imperial", [](const Prediction& p) { return p.ship.display.imperial; })
+      .def_property_readonly("shipman_version", [](const Prediction& p) { return p.provenance.shipman_version; })
+      .def("stability", [](const Prediction& p) { return json_text(stability_json(p.stability)); },
+           "results.json's stability (JSON text)")
       .def("crash_stop",
            [](const PredictionPtr& p) -> py::object {
              if (!p->crash_stop || !p->ship.stopping) return py::none();
