@@ -1,4 +1,4 @@
-// The predict pipeline (shipman/pipeline.hpp; docs/library.md section 6): the sequence
+// The predict pipeline (shipman/pipeline.hpp; docs/library.md section 4): the sequence
 // `shipman predict`, the Python package and a study case share, once.
 
 #include "shipman/pipeline.hpp"

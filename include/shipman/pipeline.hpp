@@ -1,9 +1,9 @@
 #pragma once
-/// The predict pipeline (docs/library.md section 6): a ship file, the values set over it
-/// (`--set KEY=VALUE`), the options and the maneuvers in; the Prediction with its
-/// provenance complete out. `shipman predict` and `shipman imo`, the Python package's
-/// predict() and a study's cases all go through it, so that a value is read, checked and
-/// reported the same way whichever of them was given it.
+/// The predict pipeline (docs/library.md section 4, "The predict pipeline"): a ship file,
+/// the values set over it (`--set KEY=VALUE`), the options and the maneuvers in; the
+/// Prediction with its provenance complete out. `shipman predict` and `shipman imo`, the
+/// Python package's predict() and a study's cases all go through it, so that a value is
+/// read, checked and reported the same way whichever of them was given it.
 
 #include <functional>
 #include <memory>
