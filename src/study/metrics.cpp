@@ -94,126 +94,156 @@ SpiralLoop spiral_loop(const std::vector<SpiralPoint>& points, double length, do
   return loop;
 }
 
-std::vector<Metric> case_metrics(const Prediction& p) {
-  std::vector<Metric> m;
-  auto add = [&](std::string name, std::optional<double> v) {
+namespace {
+
+/// The metrics being collected: a value that is not finite is kept as not measured, and a
+/// prefix used twice (two turns at the same rudder) is numbered.
+class Metrics {
+ public:
+  void add(std::string name, std::optional<double> v) {
     if (v && !std::isfinite(*v)) v.reset();
-    m.emplace_back(std::move(name), v);
-  };
-  const double u0 = p.ship.approach_speed;
-  const double L = p.ship.particulars.length_between_perpendiculars;
+    list_.emplace_back(std::move(name), v);
+  }
+  std::string unique(const std::string& prefix) {
+    const int k = ++seen_[prefix];
+    return k == 1 ? prefix : fmt::format("{}_{}", prefix, k);
+  }
+  std::vector<Metric> list() && { return std::move(list_); }
 
-  add("stability_C", p.stability.C);
-  add("stability_sigma1", p.stability.sigma1);
-  add("stability_sigma2", p.stability.sigma2);
-  add("stability_stable", p.stability.stable() ? 1.0 : 0.0);
-  add("neutral_rudder_deg", units::deg(p.stability.neutral_rudder));
-  if (p.xfit) add("n0_rpm", p.xfit->n0 / units::kRpm);
+ private:
+  std::vector<Metric> list_;
+  std::map<std::string, int> seen_;
+};
+
+/// Stability, the neutral rudder and the approach revolutions.
+void stability_metrics(Metrics& m, const Prediction& p) {
+  m.add("stability_C", p.stability.C);
+  m.add("stability_sigma1", p.stability.sigma1);
+  m.add("stability_sigma2", p.stability.sigma2);
+  m.add("stability_stable", p.stability.stable() ? 1.0 : 0.0);
+  m.add("neutral_rudder_deg", units::deg(p.stability.neutral_rudder));
+  if (p.xfit) m.add("n0_rpm", p.xfit->n0 / units::kRpm);
   // An MMG ship: its constant revolutions n_P, given or solved for self-propulsion at U0.
-  else if (p.ship.mmg) add("n0_rpm", prediction_model(p).approach_revolutions() / units::kRpm);
+  else if (p.ship.mmg) m.add("n0_rpm", prediction_model(p).approach_revolutions() / units::kRpm);
+}
 
-  // Turns: the table (+a, -a ...) and the turning circles not already in it.
+/// Turns: the table (+a, -a ...) and the turning circles not already in it.
+void turn_metrics(Metrics& m, const Prediction& p) {
+  const double u0 = p.ship.approach_speed;
   std::vector<const TurningResult*> turns;
   for (const auto& t : p.turning_parameters) turns.push_back(&t);
   for (const auto& t : p.turning_circles)
     if (std::none_of(turns.begin(), turns.end(), [&](const TurningResult* o) { return o->run.command == t.run.command; }))
       turns.push_back(&t);
-  std::map<std::string, int> seen;
-  auto unique = [&](std::string prefix) {
-    const int k = ++seen[prefix];
-    return k == 1 ? prefix : fmt::format("{}_{}", prefix, k);
-  };
   for (const TurningResult* t : turns) {
-    const std::string pre = unique("turn_" + angle_tag(t->run.command));
+    const std::string pre = m.unique("turn_" + angle_tag(t->run.command));
     const auto& q = t->parameters;
-    add(pre + "_advance_90_m", q.advance_90);
-    add(pre + "_transfer_90_m", q.transfer_90);
-    add(pre + "_max_advance_m", q.max_advance);
-    add(pre + "_tactical_diameter_m", q.tactical_diameter);
-    add(pre + "_time_90_s", q.time_90);
-    add(pre + "_time_180_s", q.time_180);
-    add(pre + "_steady_radius_m", q.steady_radius);
-    add(pre + "_steady_drift_deg", deg(q.steady_drift));
-    add(pre + "_steady_speed_kn", knots(q.steady_speed));
-    add(pre + "_speed_loss_kn", q.steady_speed ? std::optional<double>((u0 - *q.steady_speed) / units::kKnot) : std::nullopt);
+    m.add(pre + "_advance_90_m", q.advance_90);
+    m.add(pre + "_transfer_90_m", q.transfer_90);
+    m.add(pre + "_max_advance_m", q.max_advance);
+    m.add(pre + "_tactical_diameter_m", q.tactical_diameter);
+    m.add(pre + "_time_90_s", q.time_90);
+    m.add(pre + "_time_180_s", q.time_180);
+    m.add(pre + "_steady_radius_m", q.steady_radius);
+    m.add(pre + "_steady_drift_deg", deg(q.steady_drift));
+    m.add(pre + "_steady_speed_kn", knots(q.steady_speed));
+    m.add(pre + "_speed_loss_kn", q.steady_speed ? std::optional<double>((u0 - *q.steady_speed) / units::kKnot) : std::nullopt);
     if (p.xfit) {
       std::optional<double> rpm;
       if (t->run.result.ok() && !t->run.trajectory.empty()) rpm = rpm_at(p.xfit, t->run.trajectory.back().x.u);
-      add(pre + "_final_rpm", rpm);
+      m.add(pre + "_final_rpm", rpm);
     }
   }
+}
+
+void zigzag_metrics(Metrics& m, const Prediction& p) {
+  const double u0 = p.ship.approach_speed;
   for (const auto& z : p.zigzags) {
     const auto& s = z.run.spec;
-    const std::string pre = unique(fmt::format("zigzag_{:g}_{:g}_{}", std::round(units::deg(s.rudder) * 1e6) / 1e6,
-                                               std::round(units::deg(s.heading) * 1e6) / 1e6,
-                                               s.first_side < 0 ? "starboard" : "port"));
+    const std::string pre = m.unique(fmt::format("zigzag_{:g}_{:g}_{}", std::round(units::deg(s.rudder) * 1e6) / 1e6,
+                                                 std::round(units::deg(s.heading) * 1e6) / 1e6,
+                                                 s.first_side < 0 ? "starboard" : "port"));
     const auto& q = z.measures;
     const bool ok = z.run.result.ok();
-    add(pre + "_overshoot_1_deg", ok && q.overshoots.size() > 0 ? std::optional(units::deg(q.overshoots[0])) : std::nullopt);
-    add(pre + "_overshoot_2_deg", ok && q.overshoots.size() > 1 ? std::optional(units::deg(q.overshoots[1])) : std::nullopt);
-    add(pre + "_period_s", ok ? q.period : std::nullopt);
-    add(pre + "_first_execute_s", ok && !q.reach_times.empty() ? std::optional(q.reach_times[0]) : std::nullopt);
+    m.add(pre + "_overshoot_1_deg", ok && q.overshoots.size() > 0 ? std::optional(units::deg(q.overshoots[0])) : std::nullopt);
+    m.add(pre + "_overshoot_2_deg", ok && q.overshoots.size() > 1 ? std::optional(units::deg(q.overshoots[1])) : std::nullopt);
+    m.add(pre + "_period_s", ok ? q.period : std::nullopt);
+    m.add(pre + "_first_execute_s", ok && !q.reach_times.empty() ? std::optional(q.reach_times[0]) : std::nullopt);
     std::optional<double> lowest;
     if (ok)
       for (const Sample& x : z.run.trajectory.samples()) lowest = std::min(lowest.value_or(x.x.speed()), x.x.speed());
-    add(pre + "_min_speed_kn", knots(lowest));
-    add(pre + "_speed_loss_kn", lowest ? std::optional<double>((u0 - *lowest) / units::kKnot) : std::nullopt);
+    m.add(pre + "_min_speed_kn", knots(lowest));
+    m.add(pre + "_speed_loss_kn", lowest ? std::optional<double>((u0 - *lowest) / units::kKnot) : std::nullopt);
   }
-  if (p.spiral) {
-    const auto& pts = p.spiral->points;
-    const bool ok = p.spiral->run.result.ok();
-    const SpiralLoop loop = spiral_loop(pts, L);
-    add("spiral_loop_width_deg", ok ? std::optional(units::deg(loop.width)) : std::nullopt);
-    add("spiral_loop_height_deg_s", ok ? std::optional(units::deg(loop.height)) : std::nullopt);
-    add("spiral_loop_height_LR", ok ? std::optional(loop.height_l_over_r) : std::nullopt);
-    std::size_t not_steady = 0;
-    for (const auto& q : pts) not_steady += q.steady ? 0 : 1;
-    add("spiral_steps_not_steady", ok ? std::optional(static_cast<double>(not_steady)) : std::nullopt);
-    if (p.spiral->run.result.ok() && !pts.empty()) {
-      std::size_t low = 0;
-      for (std::size_t i = 0; i < pts.size(); ++i)
-        if (pts[i].rudder < pts[low].rudder) low = i;
-      auto point = [&](std::size_t i, const std::string& name) {
-        const SpiralPoint& q = pts[i];
-        add(fmt::format("spiral_r_{}_deg_s", name), units::deg(q.steady_yaw_rate));
-        add(fmt::format("spiral_LR_{}", name), q.speed > 0 ? std::optional(L * q.steady_yaw_rate / q.speed) : std::nullopt);
-      };
-      point(0, "at_" + angle_tag(pts[0].rudder));
-      point(low, "at_" + angle_tag(pts[low].rudder));
-      for (std::size_t i = 0; i < pts.size(); ++i)
-        if (std::abs(pts[i].rudder) < 1e-9) point(i, i < low ? "at_0_down" : "at_0_up");
-    }
+}
+
+void spiral_metrics(Metrics& m, const SpiralResult& spiral, double L) {
+  const auto& pts = spiral.points;
+  const bool ok = spiral.run.result.ok();
+  const SpiralLoop loop = spiral_loop(pts, L);
+  m.add("spiral_loop_width_deg", ok ? std::optional(units::deg(loop.width)) : std::nullopt);
+  m.add("spiral_loop_height_deg_s", ok ? std::optional(units::deg(loop.height)) : std::nullopt);
+  m.add("spiral_loop_height_LR", ok ? std::optional(loop.height_l_over_r) : std::nullopt);
+  std::size_t not_steady = 0;
+  for (const auto& q : pts) not_steady += q.steady ? 0 : 1;
+  m.add("spiral_steps_not_steady", ok ? std::optional(static_cast<double>(not_steady)) : std::nullopt);
+  if (!ok || pts.empty()) return;
+  std::size_t low = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    if (pts[i].rudder < pts[low].rudder) low = i;
+  auto point = [&](std::size_t i, const std::string& name) {
+    const SpiralPoint& q = pts[i];
+    m.add(fmt::format("spiral_r_{}_deg_s", name), units::deg(q.steady_yaw_rate));
+    m.add(fmt::format("spiral_LR_{}", name), q.speed > 0 ? std::optional(L * q.steady_yaw_rate / q.speed) : std::nullopt);
+  };
+  point(0, "at_" + angle_tag(pts[0].rudder));
+  point(low, "at_" + angle_tag(pts[low].rudder));
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    if (std::abs(pts[i].rudder) < 1e-9) point(i, i < low ? "at_0_down" : "at_0_up");
+}
+
+/// The crash stop (docs/stopping.md): the distances in L and metres, empty when the ship
+/// did not stop within the time limit; the limit of MSC.137(76) 5.5 and the margin.
+void crash_stop_metrics(Metrics& m, const Prediction& p, const CrashStopRun& s, double L) {
+  const auto& q = s.measures;
+  const bool stopped = s.result.ok() && q.stopped;
+  const auto when = [&](double v) { return stopped ? std::optional(v) : std::nullopt; };
+  const double limit = p.ship.stopping && p.ship.stopping->large_ship_allowance ? imo::kTrackReachLargeShipLimit
+                                                                                 : imo::kTrackReachLimit;
+  m.add("crash_stop_track_reach_L", when(q.track_reach / L));
+  m.add("crash_stop_track_reach_m", when(q.track_reach));
+  m.add("crash_stop_head_reach_L", when(q.head_reach / L));
+  m.add("crash_stop_head_reach_m", when(q.head_reach));
+  m.add("crash_stop_lateral_deviation_L", when(q.lateral_deviation / L));
+  m.add("crash_stop_time_to_stop_s", when(q.time_to_stop));
+  m.add("crash_stop_shaft_reversal_s", s.result.ok() ? q.shaft_reversal_time : std::nullopt);
+  m.add("crash_stop_track_reach_limit_L", limit);
+  m.add("crash_stop_track_reach_margin_L", when(limit - q.track_reach / L));
+  m.add("crash_stop_pass", stopped ? std::optional(q.track_reach / L <= limit ? 1.0 : 0.0) : std::nullopt);
+}
+
+void imo_metrics(Metrics& m, const ImoResult& imo) {
+  for (const auto& c : imo.assessment.criteria) {
+    const std::string pre = "imo_" + slug(c.name);
+    m.add(pre + "_value", c.value);
+    m.add(pre + "_limit", c.limit);
+    m.add(pre + "_pass", c.assessed() ? std::optional(c.passes() ? 1.0 : 0.0) : std::nullopt);
   }
-  if (p.crash_stop) {
-    // The crash stop (docs/stopping.md): the distances in L and metres, empty when the
-    // ship did not stop within the time limit; the limit of MSC.137(76) 5.5 and the margin.
-    const CrashStopRun& s = *p.crash_stop;
-    const auto& q = s.measures;
-    const bool stopped = s.result.ok() && q.stopped;
-    const auto when = [&](double v) { return stopped ? std::optional(v) : std::nullopt; };
-    const double limit = p.ship.stopping && p.ship.stopping->large_ship_allowance ? imo::kTrackReachLargeShipLimit
-                                                                                   : imo::kTrackReachLimit;
-    add("crash_stop_track_reach_L", when(q.track_reach / L));
-    add("crash_stop_track_reach_m", when(q.track_reach));
-    add("crash_stop_head_reach_L", when(q.head_reach / L));
-    add("crash_stop_head_reach_m", when(q.head_reach));
-    add("crash_stop_lateral_deviation_L", when(q.lateral_deviation / L));
-    add("crash_stop_time_to_stop_s", when(q.time_to_stop));
-    add("crash_stop_shaft_reversal_s", s.result.ok() ? q.shaft_reversal_time : std::nullopt);
-    add("crash_stop_track_reach_limit_L", limit);
-    add("crash_stop_track_reach_margin_L", when(limit - q.track_reach / L));
-    add("crash_stop_pass", stopped ? std::optional(q.track_reach / L <= limit ? 1.0 : 0.0) : std::nullopt);
-  }
-  if (p.imo) {
-    for (const auto& c : p.imo->assessment.criteria) {
-      const std::string pre = "imo_" + slug(c.name);
-      add(pre + "_value", c.value);
-      add(pre + "_limit", c.limit);
-      add(pre + "_pass", c.assessed() ? std::optional(c.passes() ? 1.0 : 0.0) : std::nullopt);
-    }
-    add("imo_all_pass", p.imo->assessment.passes() ? 1.0 : 0.0);
-  }
-  return m;
+  m.add("imo_all_pass", imo.assessment.passes() ? 1.0 : 0.0);
+}
+
+}  // namespace
+
+std::vector<Metric> case_metrics(const Prediction& p) {
+  const double L = p.ship.particulars.length_between_perpendiculars;
+  Metrics m;
+  stability_metrics(m, p);
+  turn_metrics(m, p);
+  zigzag_metrics(m, p);
+  if (p.spiral) spiral_metrics(m, *p.spiral, L);
+  if (p.crash_stop) crash_stop_metrics(m, p, *p.crash_stop, L);
+  if (p.imo) imo_metrics(m, *p.imo);
+  return std::move(m).list();
 }
 
 }  // namespace shipman
