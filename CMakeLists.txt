@@ -118,6 +118,7 @@ set(SHIPMAN_ENGINE_SOURCES
   src/report/text_report_maneuvers.cpp
   src/report/text_report_stopping.cpp
   src/prediction.cpp
+  src/pipeline.cpp
   src/work_estimate.cpp
   src/output_set.cpp
   src/imo_runs.cpp
@@ -133,6 +134,8 @@ set(SHIPMAN_ENGINE_SOURCES
   src/study/study_run.cpp
   src/study/metrics.cpp
   src/study/study_summary.cpp
+  src/study/study_report.cpp
+  src/study/study_json.cpp
   src/study/study_text.cpp
 )
 set(SHIPMAN_PLOTS_SOURCES
@@ -154,6 +157,10 @@ set(SHIPMAN_PLOTS_SOURCES
   src/report/html_sections_stopping.cpp
   src/report/html_report.cpp
   src/report/prediction_outputs.cpp
+  src/study/study_figures.cpp
+  src/study/response_figures.cpp
+  src/study/study_overlays.cpp
+  src/study/study_html.cpp
   src/study/study_plots.cpp
 )
 
@@ -209,8 +216,19 @@ add_library(shipman INTERFACE)
 add_library(shipman::shipman ALIAS shipman)
 target_link_libraries(shipman INTERFACE shipman_engine shipman_plots)
 
-add_executable(shipman_cli apps/shipman/main.cpp apps/shipman/study_command.cpp apps/shipman/standard_output.cpp
-               apps/shipman/maneuver_selection.cpp apps/shipman/did_you_mean.cpp)
+set(SHIPMAN_CLI_SOURCES
+  apps/shipman/main.cpp
+  apps/shipman/predict_command.cpp
+  apps/shipman/predict_run.cpp
+  apps/shipman/imo_command.cpp
+  apps/shipman/check_command.cpp
+  apps/shipman/study_command.cpp
+  apps/shipman/option_checks.cpp
+  apps/shipman/standard_output.cpp
+  apps/shipman/maneuver_selection.cpp
+  apps/shipman/did_you_mean.cpp
+)
+add_executable(shipman_cli ${SHIPMAN_CLI_SOURCES})
 set_target_properties(shipman_cli PROPERTIES OUTPUT_NAME shipman)
 target_link_libraries(shipman_cli PRIVATE shipman::plots CLI11::CLI11 fmt::fmt shipman_warnings)
 
