@@ -84,6 +84,7 @@ set(SHIPMAN_ENGINE_SOURCES
   src/model/term_kernel.cpp
   src/model/force_terms.cpp
   src/model/validate.cpp
+  src/model/validate_stopping.cpp
   src/model/published_ranges.cpp
   src/model/slipstream.cpp
   src/propulsion/open_water.cpp
@@ -105,15 +106,20 @@ set(SHIPMAN_ENGINE_SOURCES
   src/io/mmg_parameter_list.cpp
   src/io/mmg_tables.cpp
   src/io/ship_overrides.cpp
+  src/io/option_values.cpp
   src/io/results_json.cpp
   src/io/toml_text.cpp
   src/io/toml_reader.cpp
   src/io/history_csv.cpp
   src/io/crash_stop_history.cpp
   src/report/text_report.cpp
+  src/prediction/spec.cpp
+  src/prediction/options.cpp
+  src/prediction/results.cpp
+  src/prediction/validate.cpp
   src/prediction.cpp
   src/work_estimate.cpp
-  src/output_set.cpp
+  src/report/output_set.cpp
   src/imo_runs.cpp
   src/analysis/imo.cpp
   src/study/study_file.cpp

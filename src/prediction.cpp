@@ -8,28 +8,10 @@
 #include "shipman/core/errors.hpp"
 #include "shipman/core/units.hpp"
 #include "shipman/model/validate.hpp"
+#include "shipman/prediction/validate.hpp"
 #include "shipman/work_estimate.hpp"
 
 namespace shipman {
-
-PredictionSpec standard_1965_spec() {
-  PredictionSpec spec;
-  for (int a = 5; a <= 40; a += 5) spec.turning_parameter_rudders.push_back(units::rad(a));
-  spec.turning_circle_rudders = {units::rad(35.0)};
-  spec.zigzags.push_back({units::rad(20.0), units::rad(20.0), -1, 550.0});
-  spec.zigzags.push_back({units::rad(10.0), units::rad(10.0), -1, 550.0});
-  spec.imo = true;
-  spec.crash_stop = true;
-  spec.pull_out_rudders = {units::rad(20.0), units::rad(-20.0)};
-  ReverseSpiralSpec reverse;
-  for (int k = -12; k <= 12; ++k) reverse.yaw_rates.push_back(units::rad(0.05 * k));
-  spec.reverse_spiral = reverse;
-  SpiralSpec spiral;
-  spiral.dsm = {units::rad(25.0), units::rad(10.0), units::rad(-10.0), units::rad(-25.0)};
-  spiral.dsmd = {units::rad(5.0), units::rad(1.0), units::rad(5.0)};
-  spec.spiral = spiral;
-  return spec;
-}
 
 PredictionSpec trial_spec(const ShipData& ship) {
   PredictionSpec spec;
@@ -40,21 +22,6 @@ PredictionSpec trial_spec(const ShipData& ship) {
   const double zig = ship.steering.max_angle >= units::rad(20.0) ? units::rad(20.0) : units::rad(10.0);
   if (ship.steering.max_angle >= zig) spec.zigzags.push_back({zig, zig, -1, 550.0});
   return spec;
-}
-
-PredictionOptions classic_1965_options() {
-  PredictionOptions o;
-  o.integrator.kind = IntegratorKind::Classic;
-  o.integrator.classic_step = 1.0;
-  o.initial_rudder = InitialRudder::Neutral;  // computed, -N0/ND = 1.156 deg for the MARINER
-  o.initial_condition = InitialCondition::NeutralRudder;  // the 1965 start: v = r = 0
-  o.events = EventLocation::FirstSample;
-  o.printed_distances = PrintedDistances::Truncated;
-  return o;
-}
-
-HullModel prediction_model(const Prediction& p) {
-  return hull_model(p.ship, p.coefficients);
 }
 
 namespace {
@@ -337,16 +304,6 @@ std::vector<RunRecord> failed_runs(const Prediction& p) {
   std::vector<RunRecord> out = run_results(p);
   std::erase_if(out, [](const RunRecord& r) { return r.result->ok(); });
   return out;
-}
-
-std::vector<std::pair<std::size_t, std::size_t>> opposite_pull_outs(const std::vector<PullOutResult>& pull_outs) {
-  std::vector<std::pair<std::size_t, std::size_t>> pairs;
-  for (std::size_t i = 0; i < pull_outs.size(); ++i)
-    for (std::size_t k = i + 1; k < pull_outs.size(); ++k)
-      if (pull_outs[i].run.rudder * pull_outs[k].run.rudder < 0 && pull_outs[i].run.result.ok() &&
-          pull_outs[k].run.result.ok())
-        pairs.emplace_back(i, k);
-  return pairs;
 }
 
 }  // namespace shipman

@@ -25,6 +25,7 @@
 #include "shipman/io/names.hpp"
 #include "shipman/model/published_ranges.hpp"
 #include "shipman/model/validate.hpp"
+#include "shipman/prediction/validate.hpp"
 
 namespace shipman {
 namespace {

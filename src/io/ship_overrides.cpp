@@ -12,10 +12,10 @@
 #include <sstream>
 #include <toml++/toml.h>
 
+#include "io/option_values.hpp"
 #include "io/toml_path.hpp"
 #include "shipman/core/provenance.hpp"
 #include "io/toml_text.hpp"
-#include "study/study_options.hpp"
 
 namespace shipman {
 namespace {
@@ -160,7 +160,7 @@ void apply_option_settings(PredictionOptions& options, const std::vector<ShipSet
       continue;
     }
     const toml::table holder = value_holder(s->value);
-    if (why = study_detail::apply_option(options, interpolation_set, (*p)[1].name, *holder.get("v")); !why.empty())
+    if (why = option_values::apply_option(options, interpolation_set, (*p)[1].name, *holder.get("v")); !why.empty())
       problems.push_back({option, 0, s->key, why});
   }
   if (!problems.empty()) throw InputError(problems);

@@ -9,6 +9,7 @@
 #include "io/toml_text.hpp"
 #include "shipman/core/units.hpp"
 #include "shipman/io/propeller_library.hpp"
+#include "shipman/model/validate.hpp"
 
 namespace shipman {
 namespace {
@@ -37,19 +38,14 @@ Section subsection(Problems& d, Section& parent, const toml::table* parent_table
   return Section(d, n->as_table(), key, toml_text::line_of(*n));
 }
 
-/// A fraction in (lo, hi], reported when out of range.
-double fraction(Problems& d, Section& s, const char* key, bool required, std::optional<double> fallback, double lo,
-                double hi, const char* what) {
-  const auto v = s.number(key, required && !fallback, fmt::format("{}, a number", what));
-  if (v && !(*v > lo && *v <= hi))
-    d.add(s.key_line(key), s.key(key), fmt::format("expected {} in ({:g}, {:g}], found {}", what, lo, hi, *v));
+/// A ratio of [stopping.engine] (its bounds are validate()'s: stopping_engine_ratio).
+double fraction(Section& s, const char* key, bool required, std::optional<double> fallback) {
+  const auto v = s.number(key, required && !fallback, fmt::format("{}, a number", stopping_engine_ratio(key).what));
   return v.value_or(fallback.value_or(0));
 }
 
-double duration(Problems& d, Section& s, const char* key, bool required, std::optional<double> fallback) {
+double duration(Section& s, const char* key, bool required, std::optional<double> fallback) {
   const auto v = s.quantity(key, Dimension::Time, required && !fallback);
-  if (v && !(*v >= 0 && *v <= 3600))
-    d.add(s.key_line(key), s.key(key), fmt::format("expected a time from 0 to 3600 s, found {} s", *v));
   return v.value_or(fallback.value_or(0));
 }
 
@@ -70,11 +66,9 @@ void read_propeller(Problems& d, Section& s, const StoppingContext& ctx, Stoppin
   const auto form = s.choice("form", false, {"four_quadrant", "thrust_polynomial"}).value_or("four_quadrant");
   if (form == "thrust_polynomial") {
     p.form = StoppingPropellerForm::ThrustPolynomial;
+    // Without the ship's thrust polynomial in u and n, validate() refuses the form.
     const auto& tp = ship.forms.thrust_polynomial;
-    if (!tp || tp->thrust.kind != PropellerPolynomialKind::SpeedRevolutions) {
-      d.add(s.key_line("form"), s.key("form"),
-            "\"thrust_polynomial\" needs [propulsion] form = \"thrust_polynomial\" with a thrust quadratic in u and n");
-    } else {
+    if (tp && tp->thrust.kind == PropellerPolynomialKind::SpeedRevolutions) {
       p.polynomial = *tp;
       p.wake_fraction = tp->wake_fraction;
       p.thrust_deduction = tp->thrust_deduction;
@@ -175,10 +169,6 @@ void read_engine(Problems& d, Section& s, const StoppingContext& ctx, StoppingDa
   auto rating = [&] {
     e.rated_power = s.quantity("rated_power", Dimension::Power, false);
     e.rated_revolutions = s.quantity("rated_revolutions", Dimension::RotationRate, false);
-    for (const char* k : {"rated_power", "rated_revolutions"}) {
-      const auto& v = std::string(k) == "rated_power" ? e.rated_power : e.rated_revolutions;
-      if (v && !(*v > 0)) d.add(s.key_line(k), s.key(k), fmt::format("must be positive, found {}", *v));
-    }
   };
   auto rated = [&] {
     if (!e.rated_power) return std::string("the approach power");
@@ -187,16 +177,14 @@ void read_engine(Problems& d, Section& s, const StoppingContext& ctx, StoppingDa
                                  : fmt::format("the rated {:.0f} kW", *e.rated_power / 1e3);
   };
   auto inertia = [&] {
-    const auto j = s.quantity("shaft_inertia", Dimension::MomentOfInertia, true);
-    if (j && !(*j > 0)) d.add(s.key_line("shaft_inertia"), s.key("shaft_inertia"), fmt::format("expected a positive moment of inertia, found {:g} kg*m2", *j));
-    e.shaft_inertia = j.value_or(1);
+    e.shaft_inertia = s.quantity("shaft_inertia", Dimension::MomentOfInertia, true).value_or(1);
   };
   if (kind == "turbine") {
     e.kind = EngineKind::SteamTurbine;
     auto& t = e.turbine;
-    t.astern_power = fraction(d, s, "astern_power", true, kTurbineAsternPower, 0, 2, "astern power / rated power");
-    t.torque_limit = fraction(d, s, "torque_limit", true, std::nullopt, 0, 5, "astern torque limit / rated torque");
-    t.reversal_time = duration(d, s, "reversal_time", true, std::nullopt);
+    t.astern_power = fraction(s, "astern_power", true, kTurbineAsternPower);
+    t.torque_limit = fraction(s, "torque_limit", true, std::nullopt);
+    t.reversal_time = duration(s, "reversal_time", true, std::nullopt);
     inertia();
     rating();
     out.assumptions_engine =
@@ -206,13 +194,13 @@ void read_engine(Problems& d, Section& s, const StoppingContext& ctx, StoppingDa
   } else if (kind == "diesel") {
     e.kind = EngineKind::Diesel;
     auto& g = e.diesel;
-    g.fuel_off_time = duration(d, s, "fuel_off_time", true, std::nullopt);
-    g.brake_revolutions = fraction(d, s, "brake_revolutions", true, kDieselBrakeRevolutions, 0, 1, "air-brake revolutions / rated revolutions");
-    g.brake_torque = fraction(d, s, "brake_torque", true, std::nullopt, 0, 5, "air-brake torque / rated torque");
-    g.restart_delay = duration(d, s, "restart_delay", true, std::nullopt);
-    g.start_torque = fraction(d, s, "start_torque", true, std::nullopt, 0, 5, "starting-air torque / rated torque");
-    g.astern_power = fraction(d, s, "astern_power", true, kDieselAsternPower, 0, 2, "astern power / rated power");
-    g.torque_limit = fraction(d, s, "torque_limit", true, std::nullopt, 0, 5, "astern torque limit / rated torque");
+    g.fuel_off_time = duration(s, "fuel_off_time", true, std::nullopt);
+    g.brake_revolutions = fraction(s, "brake_revolutions", true, kDieselBrakeRevolutions);
+    g.brake_torque = fraction(s, "brake_torque", true, std::nullopt);
+    g.restart_delay = duration(s, "restart_delay", true, std::nullopt);
+    g.start_torque = fraction(s, "start_torque", true, std::nullopt);
+    g.astern_power = fraction(s, "astern_power", true, kDieselAsternPower);
+    g.torque_limit = fraction(s, "torque_limit", true, std::nullopt);
     inertia();
     rating();
     out.assumptions_engine = fmt::format(
@@ -222,9 +210,9 @@ void read_engine(Problems& d, Section& s, const StoppingContext& ctx, StoppingDa
   } else {
     e.kind = EngineKind::Revolutions;
     auto& r = e.revolutions;
-    r.astern_revolutions = fraction(d, s, "astern_revolutions", true, std::nullopt, 0, 2, "astern revolutions / n0");
-    r.reversal_time = duration(d, s, "reversal_time", true, std::nullopt);
-    r.time_constant = duration(d, s, "time_constant", false, 0.0);
+    r.astern_revolutions = fraction(s, "astern_revolutions", true, std::nullopt);
+    r.reversal_time = duration(s, "reversal_time", true, std::nullopt);
+    r.time_constant = duration(s, "time_constant", false, 0.0);
     out.assumptions_engine = fmt::format("revolutions commanded to {:.0f} % of n0 astern over {:g} s{}",
                                          100 * r.astern_revolutions, r.reversal_time,
                                          r.time_constant > 0 ? fmt::format(", lagged by {:g} s", r.time_constant) : "");
@@ -260,6 +248,19 @@ void set_resistance(Problems& d, const StoppingContext& ctx, StoppingHull& h, do
   }
 }
 
+/// validate(StoppingData), placed at the line of its key: only for values the file gave
+/// (a key not given took a default within bounds, or is missing and said so) and could be
+/// read (a key with a problem already has its message).
+void place_library_checks(Problems& d, const StoppingData& out, const ShipData& ship) {
+  const std::vector<InputProblem> read = d.list();
+  for (const InputProblem& p : validate(out, ship)) {
+    const auto given = d.key_lines.find(p.key);
+    if (given == d.key_lines.end()) continue;
+    if (std::any_of(read.begin(), read.end(), [&](const InputProblem& q) { return q.key == p.key; })) continue;
+    d.add(given->second, p.key, p.message);
+  }
+}
+
 }  // namespace
 
 std::optional<StoppingData> read_stopping_tables(Problems& d, Section& top, const toml::table& root,
@@ -273,13 +274,7 @@ std::optional<StoppingData> read_stopping_tables(Problems& d, Section& top, cons
   if (!(out.water_density > 0)) d.add(0, "particulars.water_density", "missing; the crash stop needs the water density");
 
   out.rudder = s.quantity("rudder", Dimension::Angle, false).value_or(0);
-  if (std::abs(out.rudder) > ship.steering.max_angle)
-    d.add(s.key_line("rudder"), s.key("rudder"),
-          fmt::format("expected at most steering.max_angle = {:g} deg, found {:g} deg",
-                      units::deg(ship.steering.max_angle), units::deg(out.rudder)));
   out.time_limit = s.quantity("time_limit", Dimension::Time, false).value_or(kTimeLimit);
-  if (!(out.time_limit > 0))
-    d.add(s.key_line("time_limit"), s.key("time_limit"), fmt::format("expected a positive time, found {:g} s", out.time_limit));
   out.large_ship_allowance = s.boolean("large_ship_allowance", false).value_or(false);
 
   StoppingHull& h = out.hull;
@@ -289,11 +284,8 @@ std::optional<StoppingData> read_stopping_tables(Problems& d, Section& top, cons
   else if (pp.draft_forward && pp.draft_aft) mean_draft = 0.5 * (*pp.draft_forward + *pp.draft_aft);
   const auto draft = s.quantity("draft", Dimension::Length, !mean_draft);
   h.draft = draft.value_or(mean_draft.value_or(0));
-  if (draft && !(*draft > 0)) d.add(s.key_line("draft"), s.key("draft"), fmt::format("expected a positive draft, found {:g} m", *draft));
   const auto cd = s.number("cross_flow_drag", !(pp.beam && h.draft > 0), "C_D, a number");
   if (cd) {
-    if (!(*cd > 0 && *cd <= 3))
-      d.add(s.key_line("cross_flow_drag"), s.key("cross_flow_drag"), fmt::format("expected C_D in (0, 3], found {}", *cd));
     h.cross_flow_drag = *cd;
   } else if (pp.beam && h.draft > 0) {
     h.cross_flow_drag = hoerner_cross_flow_drag(*pp.beam / (2 * h.draft));
@@ -301,7 +293,7 @@ std::optional<StoppingData> read_stopping_tables(Problems& d, Section& top, cons
   h.blend_low = kBlendLow;
   h.blend_high = kBlendHigh;
   if (const auto blend = s.numbers("blend_speeds", false)) {
-    if (blend->size() != 2 || !((*blend)[0] >= 0 && (*blend)[0] < (*blend)[1] && (*blend)[1] <= 1))
+    if (blend->size() != 2)  // the values of a pair are validate()'s
       d.add(s.key_line("blend_speeds"), s.key("blend_speeds"),
             fmt::format("expected [LOW, HIGH], fractions of the approach speed with 0 <= LOW < HIGH <= 1, found [{}]",
                         fmt::join(*blend, ", ")));
@@ -313,9 +305,6 @@ std::optional<StoppingData> read_stopping_tables(Problems& d, Section& top, cons
   const int count = ship.mmg ? 1 : pp.propeller_count;
   h.propeller_side_force =
       s.number("propeller_side_force", false).value_or(count == 1 ? kSideForce : 0.0);
-  if (std::abs(h.propeller_side_force) > 0.3)
-    d.add(s.key_line("propeller_side_force"), s.key("propeller_side_force"),
-          fmt::format("expected a fraction of the astern thrust within +-0.3, found {}", h.propeller_side_force));
   set_resistance(d, ctx, h, out.water_density);
 
   Section propeller = subsection(d, s, table, "propeller");
@@ -326,6 +315,7 @@ std::optional<StoppingData> read_stopping_tables(Problems& d, Section& top, cons
     read_propeller(d, propeller, ctx, out);
   Section engine = subsection(d, s, table, "engine");
   read_engine(d, engine, ctx, out);
+  place_library_checks(d, out, ship);
   s.finish();
   out.assumptions = fmt::format("{}; {}; C_D {:.2f}", out.assumptions_engine, out.assumptions_propeller,
                                 h.cross_flow_drag);

@@ -19,7 +19,10 @@ struct StoppingContext {
 };
 
 /// Reads [stopping], [stopping.propeller] and [stopping.engine] of `root`; nothing when the
-/// file has no [stopping]. Problems go to `d`.
+/// file has no [stopping]. Problems go to `d`: what the tables must give (keys, a bundled
+/// series or the coefficients, the engine's type) found while reading, and the ranges of
+/// the values read, which are validate(const StoppingData&, const ShipData&)'s
+/// (shipman/model/validate.hpp), placed at the line of their key.
 std::optional<StoppingData> read_stopping_tables(toml_reader::Problems& d, toml_reader::Section& top,
                                                  const toml::table& root, const StoppingContext& ctx);
 

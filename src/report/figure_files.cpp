@@ -17,7 +17,7 @@
 #include "report/plplot_renderer.hpp"
 #include "shipman/core/atomic_file.hpp"
 #include "shipman/core/errors.hpp"
-#include "shipman/prediction.hpp"
+#include "shipman/prediction/results.hpp"
 
 namespace shipman {
 namespace fs = std::filesystem;

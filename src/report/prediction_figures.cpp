@@ -8,7 +8,7 @@
 
 #include "report/figure_parts.hpp"
 #include "shipman/core/units.hpp"
-#include "shipman/prediction.hpp"
+#include "shipman/prediction/results.hpp"
 
 namespace shipman {
 using namespace figure_parts;

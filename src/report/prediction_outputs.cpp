@@ -4,7 +4,7 @@
 
 #include "shipman/core/errors.hpp"
 #include "shipman/core/output_directory.hpp"
-#include "shipman/output_set.hpp"
+#include "shipman/report/output_set.hpp"
 #include "shipman/report/html_report.hpp"
 
 namespace shipman {

@@ -6,6 +6,7 @@
 #include <string>
 #include <toml++/toml.h>
 
+#include "io/option_values.hpp"
 #include "io/toml_reader.hpp"
 #include "shipman/prediction.hpp"
 
@@ -20,9 +21,9 @@ struct StudyOptions {
   std::map<std::string, const toml::node*> nodes;   ///< [options] entries
 };
 
-/// Applies `options.NAME = value`; "" or the problem. Names come from shipman/io/names.hpp,
-/// bounds from shipman/model/validate.hpp (the same as the CLI's `--step`, `--rtol` ...).
-std::string apply_option(PredictionOptions& o, bool& interpolation_set, const std::string& name, const toml::node& v);
+/// Applies `options.NAME = value`; "" or the problem (io/option_values.hpp, shared with
+/// the CLI's `--set options.NAME=VALUE`).
+using option_values::apply_option;
 
 /// [options]: the prediction options of every case (the CLI's `predict` options).
 void read_options(Problems& P, const toml::table& root, StudyOptions& c);

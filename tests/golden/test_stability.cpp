@@ -9,6 +9,7 @@
 #include "shipman/core/units.hpp"
 #include "shipman/io/ship_file.hpp"
 #include "shipman/model/abkowitz.hpp"
+#include "shipman/prediction.hpp"
 
 using namespace shipman;
 using namespace shipman::test;

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "shipman/io/history_csv.hpp"
-#include "shipman/model/validate.hpp"
+#include "shipman/prediction/validate.hpp"
 
 using namespace shipman;
 

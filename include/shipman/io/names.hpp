@@ -12,7 +12,7 @@
 #include "shipman/analysis/trajectory_analysis.hpp"
 #include "shipman/maneuver/simulator.hpp"
 #include "shipman/model/ship.hpp"
-#include "shipman/prediction.hpp"
+#include "shipman/prediction/options.hpp"
 #include "shipman/propulsion/open_water.hpp"
 
 namespace shipman {

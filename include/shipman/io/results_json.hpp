@@ -5,7 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "shipman/prediction.hpp"
+#include "shipman/prediction/results.hpp"
 
 namespace shipman {
 

@@ -10,7 +10,8 @@
 
 #include "shipman/core/errors.hpp"
 #include "shipman/model/ship.hpp"
-#include "shipman/prediction.hpp"
+#include "shipman/prediction/spec.hpp"
+#include "shipman/propulsion/open_water.hpp"
 
 namespace shipman {
 

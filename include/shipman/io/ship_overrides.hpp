@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "shipman/io/ship_file.hpp"
-#include "shipman/prediction.hpp"
+#include "shipman/prediction/options.hpp"
 
 namespace shipman {
 

@@ -1,19 +1,22 @@
 #pragma once
-/// Validation of what a prediction is given: a ship, the maneuvers to run, the options.
-/// Each check lives here once; the ship-file loader, the study loader, the CLI and
+/// Validation of a ship's data: the particulars, the steering gear, the hull model's
+/// coefficients or MMG parameters, the propulsion tables and the crash stop's [stopping]
+/// data. Each check lives here once; the ship-file loader, the study loader, the CLI and
 /// predict() all call these functions, and an embedding program can too. Every problem
 /// carries the ship-file key of the value it concerns ("coefficients.NRDOT",
-/// "maneuvers.zigzag[0].rudder_deg", "options.step_s"); a file reader fills in file and
-/// line, the CLI maps keys to its option names. No file or line is set here.
+/// "stopping.engine.astern_power"); a file reader fills in file and line. No file or line
+/// is set here. The checks of what a prediction runs and how (the maneuvers, the options)
+/// are shipman/prediction/validate.hpp's.
 
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "shipman/core/errors.hpp"
 #include "shipman/model/hull_model.hpp"
 #include "shipman/model/ship.hpp"
-#include "shipman/prediction.hpp"
+#include "shipman/model/stopping_data.hpp"
 
 namespace shipman {
 
@@ -35,8 +38,26 @@ struct WrittenAs {
 /// many values as speeds, the approach speed inside the EHP table...). Empty: valid.
 std::vector<InputProblem> validate(const ShipData& ship, const WrittenAs& written = {});
 
-/// The most rudder settings of one way of a spiral (DSM1 down to DSM4) validate() lets run.
-inline constexpr double kMaxSpiralSteps = 1000;
+/// Every problem of the crash stop's data `stopping` of `ship` (docs/stopping.md,
+/// docs/ship-file.md section 7): the stop's rudder within steering.max_angle, a positive
+/// time limit; the hull's positive draft, C_D in (0, 3], blend speeds 0 <= LOW < HIGH <= 1,
+/// propeller side force within +-0.3; the thrust-polynomial propeller only with the ship's
+/// thrust polynomial in u and n; the engine's ratios in their bounds (stopping_engine_ratio),
+/// its times from 0 to 3600 s, a positive shaft inertia and rated power and revolutions.
+/// Keys are the ship file's ("stopping.engine.astern_power"). What the tables must give
+/// (which keys, a bundled series or the coefficients) is the loader's to say.
+std::vector<InputProblem> validate(const StoppingData& stopping, const ShipData& ship);
+
+/// The bounds (lo, hi] of a ratio of [stopping.engine] and what it is a ratio of.
+struct RatioBounds {
+  double lo = 0, hi = 0;
+  std::string_view what;  ///< "astern power / rated power"
+};
+
+/// The bounds of the [stopping.engine] ratio `name` ("astern_power", "torque_limit",
+/// "brake_revolutions", "brake_torque", "start_torque", "astern_revolutions"); throws
+/// std::logic_error for another name (a bug).
+const RatioBounds& stopping_engine_ratio(std::string_view name);
 
 /// The slowest rudder rate a ship file may give [rad/s]: 0.1 deg/s, a fifth of the slowest
 /// gear SOLAS requires on any ship (the auxiliary steering gear, 15 deg one side to 15 deg
@@ -58,30 +79,5 @@ inline constexpr double kSolasHardOverTime = 28.0;  ///< [s], SOLAS II-1/29.3.2
 /// ("coefficients.NVVV"), saying where, how large, and that the prediction will diverge.
 std::vector<InputProblem> force_problems(const HullModel& model, double max_rudder,
                                          const WrittenAs& written = {});
-
-/// Every problem of a maneuver specification for `ship`: rudder angles non-zero (turning
-/// parameters positive) and within steering.max_angle, zig-zag angles and duration
-/// positive, the spiral's DSM decreasing with DSMD dividing them, the reverse spiral's
-/// sweep (1 to kMaxSweepRates rates) and gains, positive time limits. Keys are those of
-/// the ship file's [maneuvers] section.
-std::vector<InputProblem> validate(const PredictionSpec& spec, const ShipData& ship);
-
-/// Every problem of the integrator options (keys "options.step_s", "options.rtol",
-/// "options.max_step_s", as in a study file).
-std::vector<InputProblem> validate(const PredictionOptions& options);
-
-/// The bounds of each integrator option, shared by the CLI (`--step`, `--rtol`,
-/// `--max-step`) and study files (`options.step_s`, `options.rtol`, `options.max_step_s`):
-/// "" when `value` is inside, else "expected ..., found VALUE".
-std::string classic_step_problem(double seconds);  ///< 1e-6 to 100 s
-std::string tolerance_problem(double tolerance);   ///< 1e-14 to 1e-2
-std::string max_step_problem(double seconds);      ///< 1e-6 to 1e4 s
-/// A history interval (HistoryOptions): 0, or 1e-3 to 1e5 s; with the classic integrator
-/// of `integrator` a whole number of its steps.
-std::string history_interval_problem(double seconds, const IntegratorOptions& integrator);
-
-/// A reverse-spiral sweep FROM, TO, STEP [deg/s]: "" when it can be run (STEP > 0, at
-/// most kMaxSweepRates rates), else why not.
-std::string yaw_rate_sweep_problem(double from, double to, double step);
 
 }  // namespace shipman

@@ -4,7 +4,7 @@
 #include <string_view>
 #include <vector>
 
-#include "shipman/model/ship.hpp"
+#include "shipman/propulsion/propulsion_data.hpp"
 
 namespace shipman {
 

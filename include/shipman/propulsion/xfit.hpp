@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "shipman/model/ship.hpp"
+#include "shipman/propulsion/propulsion_data.hpp"
 #include "shipman/propulsion/open_water.hpp"
 
 namespace shipman {

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "shipman/prediction.hpp"
+#include "shipman/prediction/results.hpp"
 #include "shipman/report/plots.hpp"
 
 namespace shipman {

@@ -1,12 +1,12 @@
 #pragma once
 /// The whole output set of `shipman predict -o DIR`: the text outputs
-/// (shipman/output_set.hpp), the plots and report.html (docs/plots.md), as one unit.
+/// (shipman/report/output_set.hpp), the plots and report.html (docs/plots.md), as one unit.
 
 #include <filesystem>
 #include <vector>
 
 #include "shipman/core/output_directory.hpp"
-#include "shipman/prediction.hpp"
+#include "shipman/prediction/results.hpp"
 
 namespace shipman {
 

@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "shipman/prediction.hpp"
+#include "shipman/prediction/results.hpp"
 
 namespace shipman {
 

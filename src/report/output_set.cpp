@@ -1,4 +1,4 @@
-#include "shipman/output_set.hpp"
+#include "shipman/report/output_set.hpp"
 
 #include <algorithm>
 #include <cmath>
