@@ -26,6 +26,7 @@ add_executable(shipman_tests
   unit/test_mmg_loader.cpp
   unit/test_crash_stop.cpp
   unit/test_stopping_loader.cpp
+  unit/test_stopping_validate.cpp
   unit/test_crash_stop_outputs.cpp
   golden/test_xfit.cpp
   golden/test_stability.cpp
