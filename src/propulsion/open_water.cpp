@@ -6,17 +6,6 @@
 
 namespace shipman {
 
-std::string_view interpolation_name(Interpolation m) {
-  switch (m) {
-    case Interpolation::Linear: return "linear";
-    case Interpolation::Lagrange3: return "lagrange3";
-    case Interpolation::Lagrange4: return "lagrange4";
-    case Interpolation::NaturalSpline: return "natural-spline";
-    case Interpolation::QuarticInJ2: return "quartic-in-J2";
-  }
-  return "?";
-}
-
 TabulatedCurve::TabulatedCurve(std::vector<double> x, std::vector<double> y,
                                Interpolation method)
     : x_(std::move(x)), y_(std::move(y)), method_(method) {

@@ -54,7 +54,7 @@ const std::vector<PlotColor>& plot_palette() {
 }
 
 const char* plot_convention_name(PlotConvention convention) {
-  return convention == PlotConvention::StarboardPositive ? "starboard-positive" : "internal";
+  return name_of(convention).data();  // the table beside PlotConvention (a literal: NUL-terminated)
 }
 
 int series_color(std::size_t i) { return kSeriesColor0 + static_cast<int>(i % kSeriesColors); }

@@ -5,6 +5,7 @@
 #include <optional>
 #include <vector>
 
+#include "shipman/core/enum_names.hpp"
 #include "shipman/core/state.hpp"
 
 namespace shipman {
@@ -13,6 +14,12 @@ namespace shipman {
 enum class EventLocation {
   FirstSample,   ///< the first sample at which it is reached (the 1965 report's way)
   Interpolated,  ///< located between samples on the cubic Hermite interpolant
+};
+/// The names of EventLocation in files, on the command line and in results.json (name_of, parse_name).
+template <>
+struct EnumNames<EventLocation> {
+  static constexpr std::array<EnumName<EventLocation>, 2> table{
+      {{EventLocation::Interpolated, "interpolated"}, {EventLocation::FirstSample, "first_step_reached"}}};
 };
 
 /// Turning-circle parameters (the report's page 4). Lengths [m], times [s], angles [rad],

@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "shipman/core/enum_names.hpp"
 #include "shipman/core/units.hpp"
 #include "shipman/model/coefficients.hpp"
 #include "shipman/model/mmg.hpp"
@@ -39,6 +40,12 @@ enum class SteeringModel {
   ConstantRate,  ///< 1965: constant rate after the time lag, then held (docs/model.md section 8.1)
   Servo,         ///< first-order servo, rate-limited: delta' = clamp((delta_c - delta)/T, +-rate)
 };
+/// The names of SteeringModel in files, on the command line and in results.json (name_of, parse_name).
+template <>
+struct EnumNames<SteeringModel> {
+  static constexpr std::array<EnumName<SteeringModel>, 2> table{
+      {{SteeringModel::ConstantRate, "constant_rate"}, {SteeringModel::Servo, "servo"}}};
+};
 
 /// Steering gear (docs/model.md section 8).
 struct SteeringGear {
@@ -54,11 +61,23 @@ enum class SpeedScaling {
   ForwardSpeed,  ///< u, as in 1965: v' = v/u, du' = (u-u0)/u
   TotalSpeed,    ///< U = sqrt(u^2+v^2), as in later PMM sets: v' = v/U, du' = (u-u0)/U
 };
+/// The names of SpeedScaling in files, on the command line and in results.json (name_of, parse_name).
+template <>
+struct EnumNames<SpeedScaling> {
+  static constexpr std::array<EnumName<SpeedScaling>, 2> table{
+      {{SpeedScaling::ForwardSpeed, "forward_speed"}, {SpeedScaling::TotalSpeed, "total_speed"}}};
+};
 
 /// Whether the coefficients hold the rigid body's parts (docs/model.md section 3.3).
 enum class RigidBodyTerms {
   Included,  ///< as the 1965 tables: XUDOT = m' - X'udot, YR = Yr - m', XVR = Xvr + m', ...
   Separate,  ///< hydrodynamic derivatives only; the rigid body is given by m', x'G, I'z
+};
+/// The names of RigidBodyTerms in files, on the command line and in results.json (name_of, parse_name).
+template <>
+struct EnumNames<RigidBodyTerms> {
+  static constexpr std::array<EnumName<RigidBodyTerms>, 2> table{
+      {{RigidBodyTerms::Included, "included"}, {RigidBodyTerms::Separate, "separate"}}};
 };
 
 /// The rigid body in the prime system (docs/model.md section 2), and how the coefficients
@@ -99,11 +118,24 @@ enum class InitialCondition {
   NeutralRudder,        ///< u = u0, v = r = 0, rudder at the neutral angle of f3 (1965, `--classic`)
   StraightEquilibrium,  ///< u = u0, r = 0, v and rudder from f2 = f3 = 0 (the default otherwise)
 };
+/// The names of InitialCondition in files, on the command line and in results.json (name_of, parse_name).
+template <>
+struct EnumNames<InitialCondition> {
+  static constexpr std::array<EnumName<InitialCondition>, 2> table{
+      {{InitialCondition::NeutralRudder, "neutral_rudder"},
+       {InitialCondition::StraightEquilibrium, "straight_equilibrium"}}};
+};
 
 /// Units in which the report prints (those of the ship file).
 struct DisplayUnits {
   bool imperial = false;  ///< feet, pounds, knots; otherwise metres, newtons, knots
   friend constexpr bool operator==(DisplayUnits, DisplayUnits) = default;
+};
+/// The ship file's report_units.
+template <>
+struct EnumNames<DisplayUnits> {
+  static constexpr std::array<EnumName<DisplayUnits>, 2> table{
+      {{DisplayUnits{true}, "imperial"}, {DisplayUnits{false}, "si"}}};
 };
 
 /// How the plots present the signs of angles (docs/plots.md). Inside shipman, and in
@@ -112,6 +144,13 @@ enum class PlotConvention {
   Internal,           ///< rudder + to port; heading, yaw rate and transfer + to starboard
   StarboardPositive,  ///< rudder + to starboard too (its sign reversed on the plots)
 };
+/// The names of PlotConvention in files, on the command line and in results.json (name_of, parse_name).
+template <>
+struct EnumNames<PlotConvention> {
+  static constexpr std::array<EnumName<PlotConvention>, 2> table{
+      {{PlotConvention::Internal, "internal"}, {PlotConvention::StarboardPositive, "starboard-positive"}}};
+};
+
 /// One unit things are shown in: how much SI one of it is, and its names.
 struct DisplayUnit {
   double si = 1;               ///< SI per displayed unit (0.3048 m for ft)

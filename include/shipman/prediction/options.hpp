@@ -3,6 +3,7 @@
 /// enums and the options of the 1965 program. Data only; predict() is shipman/prediction.hpp.
 
 #include "shipman/analysis/trajectory_analysis.hpp"
+#include "shipman/core/enum_names.hpp"
 #include "shipman/maneuver/simulator.hpp"
 #include "shipman/model/ship.hpp"
 #include "shipman/propulsion/open_water.hpp"
@@ -14,11 +15,23 @@ enum class InitialRudder {
   Neutral,         ///< the exact root of f3 = 0 on the straight course
   NeutralRounded,  ///< that root rounded to 0.1 deg, as XPMC printed it (1.2 deg for the MARINER)
 };
+/// The names of InitialRudder in files, on the command line and in results.json (name_of, parse_name).
+template <>
+struct EnumNames<InitialRudder> {
+  static constexpr std::array<EnumName<InitialRudder>, 2> table{
+      {{InitialRudder::Neutral, "exact"}, {InitialRudder::NeutralRounded, "rounded"}}};
+};
 
 /// How the text and HTML reports print the distances of the turning-parameter table.
 enum class PrintedDistances {
   Rounded,    ///< to the nearest whole unit
   Truncated,  ///< toward zero, as XPMC printed them (docs/report.md); the steady radius is rounded
+};
+/// The names of PrintedDistances in files, on the command line and in results.json (name_of, parse_name).
+template <>
+struct EnumNames<PrintedDistances> {
+  static constexpr std::array<EnumName<PrintedDistances>, 2> table{
+      {{PrintedDistances::Rounded, "rounded"}, {PrintedDistances::Truncated, "truncated"}}};
 };
 
 /// How the CSV and results.json time histories are sampled (docs/results.md section 5).

@@ -4,6 +4,7 @@
 #include <string_view>
 #include <vector>
 
+#include "shipman/core/enum_names.hpp"
 #include "shipman/propulsion/propulsion_data.hpp"
 
 namespace shipman {
@@ -17,8 +18,18 @@ enum class Interpolation {
   NaturalSpline, ///< natural cubic spline through all points
   QuarticInJ2,   ///< least-squares quartic in J^2 over all points (smoothing; default)
 };
+/// The names of Interpolation in files, on the command line and in results.json (name_of, parse_name).
+template <>
+struct EnumNames<Interpolation> {
+  static constexpr std::array<EnumName<Interpolation>, 5> table{{{Interpolation::QuarticInJ2, "quartic-in-J2"},
+                                                                 {Interpolation::Linear, "linear"},
+                                                                 {Interpolation::Lagrange3, "lagrange3"},
+                                                                 {Interpolation::Lagrange4, "lagrange4"},
+                                                                 {Interpolation::NaturalSpline, "natural-spline"}}};
+};
 
-std::string_view interpolation_name(Interpolation m);
+/// name_of(m): the name in ship files and results.json ("quartic-in-J2").
+inline std::string_view interpolation_name(Interpolation m) { return name_of(m); }
 
 /// One tabulated curve y(x), x strictly increasing, read by `method`. Evaluation outside
 /// [x.front(), x.back()] is not allowed (callers check `covers`).
