@@ -330,7 +330,9 @@ if(SHIPMAN_PYTHON_MODULE)
   # The README's `pip install .` route in a temporary venv (tests/package/pip_install.sh).
   add_test(NAME package.pip_install
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/pip_install.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
-  set_tests_properties(package.pip_install PROPERTIES TIMEOUT 1500)
+  # Label `slow`: it builds the whole engine again as the module (6 to 20 minutes on two cores);
+# .ci/run runs it in its first pass only.
+set_tests_properties(package.pip_install PROPERTIES TIMEOUT 1500 LABELS slow)
 endif()
 # The example notebook (examples/mariner.ipynb), run headless with nbclient as a user's Jupyter
 # would: no cell may raise, the turning circle and the Monte-Carlo histogram must show
