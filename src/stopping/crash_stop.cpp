@@ -9,7 +9,9 @@
 
 namespace shipman {
 
-namespace {
+// The model with external linkage: its simulator is instantiated here, explicitly, and the
+// instantiation's members must not be internal (unused-function warnings).
+namespace crash_stop_detail {
 
 constexpr TrajectoryColumn kColumns[kCrashStopColumns] = {
     {"revolutions_rev_s"}, {"track_m"}, {"thrust_N"}, {"torque_N_m"}, {"engine_torque_N_m"},
@@ -69,6 +71,13 @@ class StopDynamics {
   bool imposed_;
 };
 
+}  // namespace crash_stop_detail
+
+using crash_stop_detail::StopDynamics;
+template class BasicSimulator<StopDynamics>;
+
+namespace {
+
 /// The measures of a run that ended at u = 0 (the trajectory's last sample).
 void measure_stop(const Trajectory& tr, const State& initial, CrashStopMeasures& m) {
   const Sample& end = tr.back();
@@ -84,8 +93,6 @@ void measure_stop(const Trajectory& tr, const State& initial, CrashStopMeasures&
 }
 
 }  // namespace
-
-template class BasicSimulator<StopDynamics>;
 
 EnginePhase engine_phase_at(const Trajectory& trajectory, std::size_t i) {
   return EnginePhase(static_cast<int>(trajectory.column(i, kColumnEnginePhase)));

@@ -14,7 +14,8 @@
 ///   - `int next_mode(double t, const Vector& x, const Inputs& in) const`: its discrete mode after
 ///     a step that ended at (t, x) (the engine's phase; 0 for a model without modes);
 ///   - `void constrain(double t, Vector& x) const`: states it imposes rather than integrates
-///     (commanded revolutions), applied to each step's result;
+///     (commanded revolutions), applied to each step's result by the fixed-step integrator
+///     (the classic and adaptive ones integrate every state);
 ///   - `std::optional<RunResult> check(const Instant& from, const Instant& to) const`: why the step
 ///     from one instant to the next cannot go on (a divergence, with its diagnosis), or nothing;
 ///   - optionally `accelerations(u, v, r, delta)`, the 3-DOF accelerations the 1965 classic step

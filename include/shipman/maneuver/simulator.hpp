@@ -95,7 +95,7 @@ class BasicSimulator {
   void replay_rudder(std::function<double(double t)> angle);
   /// Called after every accepted step of the fixed-step integrator (StepView).
   void observe_steps(Observer observer) { observer_ = std::move(observer); }
-  /// Integrates until `t_end` [s], the witness event (located to 1e-9 s by the adaptive
+  /// Integrates until `t_end` [s], the witness event (located to 1e-10 s by the adaptive
   /// integrator, to 1e-16 of the step on the fixed-step one's interpolant; at the first step
   /// where g >= 0 for the classic one), or `stop`.
   RunResult run_until(double t_end, const Witness& witness = {}, const StopCondition& stop = {});
