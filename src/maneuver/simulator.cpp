@@ -1,4 +1,4 @@
-#include "shipman/maneuver/simulator_impl.hpp"
+#include "simulator_impl.hpp"
 
 namespace shipman {
 

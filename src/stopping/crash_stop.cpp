@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "shipman/integrate/hermite.hpp"
-#include "shipman/maneuver/simulator_impl.hpp"
+#include "../maneuver/simulator_impl.hpp"
 
 namespace shipman {
 

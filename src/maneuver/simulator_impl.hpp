@@ -1,7 +1,8 @@
 #pragma once
-/// The definitions of BasicSimulator (maneuver/simulator.hpp), for the source file that
-/// instantiates it for a model: src/maneuver/simulator.cpp for HullDynamics, the crash stop's
-/// source for its model. Other code includes simulator.hpp only.
+/// The definitions of BasicSimulator (shipman/maneuver/simulator.hpp), private to the library,
+/// for the source file that instantiates it for a model: src/maneuver/simulator.cpp for
+/// HullDynamics, src/stopping/crash_stop.cpp for the stop's model. Other code includes
+/// simulator.hpp only.
 
 #include <algorithm>
 #include <cmath>
