@@ -103,6 +103,9 @@ set(SHIPMAN_ENGINE_SOURCES
   src/analysis/stability.cpp
   src/analysis/trajectory_analysis.cpp
   src/io/ship_file.cpp
+  src/io/ship_coefficients.cpp
+  src/io/ship_propulsion.cpp
+  src/io/ship_maneuvers.cpp
   src/io/mmg_parameter_list.cpp
   src/io/mmg_tables.cpp
   src/io/ship_overrides.cpp
