@@ -86,6 +86,99 @@ Trajectory trajectory_from_history(const ordered_json& history) {
   return tr;
 }
 
+namespace {
+
+/// The turning circles: their parameters from the table when it ran the same turn (the
+/// prediction reuses that run), else measured on the history read back.
+void turning_circles_from_json(const ordered_json& j, Prediction& p, CaseOverlay& out) {
+  EventLocation events = EventLocation::Interpolated;
+  if (const auto o = j.find("options"); o != j.end() && o->contains("events"))
+    events = parse_name<EventLocation>(o->at("events").get<std::string>()).value_or(events);
+  for (const auto& c : j.value("turning_circles", ordered_json::array())) {
+    if (!c.contains("history")) {
+      out.missing_histories = true;
+      continue;
+    }
+    TurningResult t;
+    t.run.command = radians(num(c, "rudder_deg"));
+    t.run.trajectory = trajectory_from_history(c.at("history"));
+    t.run.result = run_of(c);
+    t.parameters = unmeasured_turn(t.run.command);
+    bool found = false;
+    for (const auto& q : j.value("turning_parameters", ordered_json::array()))
+      if (num(q, "rudder_deg") == num(c, "rudder_deg")) {
+        TurningParameters& m = t.parameters;
+        m.advance_90 = optional_num(q, "advance_90_m");
+        m.transfer_90 = optional_num(q, "transfer_90_m");
+        m.max_advance = optional_num(q, "max_advance_m");
+        m.tactical_diameter = optional_num(q, "tactical_diameter_m");
+        m.time_90 = optional_num(q, "time_90_s");
+        m.time_180 = optional_num(q, "time_180_s");
+        m.max_transfer = optional_num(q, "max_transfer_m");
+        m.steady_radius = optional_num(q, "steady_radius_m");
+        m.steady_drift = optional_num(q, "steady_drift_deg", units::kDegree);
+        m.steady_speed = optional_num(q, "steady_speed_kn", units::kKnot);
+        found = true;
+        break;
+      }
+    if (!found && t.run.result.ok() && !t.run.trajectory.empty())
+      t.parameters = turning_parameters(t.run.trajectory, t.run.command, events);
+    p.turning_circles.push_back(std::move(t));
+  }
+}
+
+void zigzags_from_json(const ordered_json& j, Prediction& p, CaseOverlay& out) {
+  for (const auto& z : j.value("zigzags", ordered_json::array())) {
+    if (!z.contains("history")) {
+      out.missing_histories = true;
+      continue;
+    }
+    ZigzagResult r;
+    r.run.spec.rudder = radians(num(z, "rudder_deg"));
+    r.run.spec.heading = radians(num(z, "heading_deg"));
+    r.run.spec.first_side = num(z, "first_rudder_deg") < 0 ? -1 : 1;
+    r.run.execute_times = nums(z, "execute_times_s");
+    r.run.trajectory = trajectory_from_history(z.at("history"));
+    r.run.result = run_of(z);
+    r.measures.overshoots = nums(z, "overshoots_deg", units::kDegree);
+    r.measures.overshoot_times = nums(z, "overshoot_times_s");
+    r.measures.reach_times = nums(z, "reach_times_s");
+    r.measures.period = optional_num(z, "period_s");
+    p.zigzags.push_back(std::move(r));
+  }
+}
+
+SpiralResult spiral_from_json(const ordered_json& s) {
+  SpiralResult spiral;
+  spiral.run.result = run_of(s);
+  for (const auto& row : s.value("steps", ordered_json::array())) {
+    SpiralPoint q;
+    q.rudder = radians(num(row, "rudder_deg"));
+    q.steady_yaw_rate = radians(num(row, "steady_yaw_rate_deg_s"));
+    q.time_to_steady = num(row, "time_to_steady_s");
+    q.speed = num(row, "speed_kn") * units::kKnot;
+    q.drift = radians(num(row, "drift_deg"));
+    q.radius = optional_num(row, "radius_m");
+    q.steady = row.value("steady", false);
+    spiral.points.push_back(q);
+  }
+  return spiral;
+}
+
+/// The X fit's rows as the rpm overlay reads them: speed and revolutions.
+XFitResult xfit_from_json(const ordered_json& x) {
+  XFitResult fit;
+  for (const auto& row : x.value("rows", ordered_json::array())) {
+    XFitRow q;
+    q.speed = num(row, "speed_kn") * units::kKnot;
+    q.revolutions = num(row, "rpm") / 60;
+    fit.rows.push_back(q);
+  }
+  return fit;
+}
+
+}  // namespace
+
 CaseOverlay case_overlay_from_results_json(const ordered_json& j, DisplayUnits display, const std::string& source) {
   CaseOverlay out;
   auto p = std::make_shared<Prediction>();
@@ -96,86 +189,10 @@ CaseOverlay case_overlay_from_results_json(const ordered_json& j, DisplayUnits d
       p->ship.particulars.length_between_perpendiculars = num(*s, "length_between_perpendiculars_m");
       p->ship.particulars.beam = num(*s, "beam_m");
     }
-    EventLocation events = EventLocation::Interpolated;
-    if (const auto o = j.find("options"); o != j.end() && o->contains("events"))
-      events = parse_name<EventLocation>(o->at("events").get<std::string>()).value_or(events);
-    // The turning circles: their parameters from the table when it ran the same turn (the
-    // prediction reuses that run), else measured on the history read back.
-    for (const auto& c : j.value("turning_circles", ordered_json::array())) {
-      if (!c.contains("history")) {
-        out.missing_histories = true;
-        continue;
-      }
-      TurningResult t;
-      t.run.command = radians(num(c, "rudder_deg"));
-      t.run.trajectory = trajectory_from_history(c.at("history"));
-      t.run.result = run_of(c);
-      t.parameters = unmeasured_turn(t.run.command);
-      bool found = false;
-      for (const auto& q : j.value("turning_parameters", ordered_json::array()))
-        if (num(q, "rudder_deg") == num(c, "rudder_deg")) {
-          TurningParameters& m = t.parameters;
-          m.advance_90 = optional_num(q, "advance_90_m");
-          m.transfer_90 = optional_num(q, "transfer_90_m");
-          m.max_advance = optional_num(q, "max_advance_m");
-          m.tactical_diameter = optional_num(q, "tactical_diameter_m");
-          m.time_90 = optional_num(q, "time_90_s");
-          m.time_180 = optional_num(q, "time_180_s");
-          m.max_transfer = optional_num(q, "max_transfer_m");
-          m.steady_radius = optional_num(q, "steady_radius_m");
-          m.steady_drift = optional_num(q, "steady_drift_deg", units::kDegree);
-          m.steady_speed = optional_num(q, "steady_speed_kn", units::kKnot);
-          found = true;
-          break;
-        }
-      if (!found && t.run.result.ok() && !t.run.trajectory.empty())
-        t.parameters = turning_parameters(t.run.trajectory, t.run.command, events);
-      p->turning_circles.push_back(std::move(t));
-    }
-    for (const auto& z : j.value("zigzags", ordered_json::array())) {
-      if (!z.contains("history")) {
-        out.missing_histories = true;
-        continue;
-      }
-      ZigzagResult r;
-      r.run.spec.rudder = radians(num(z, "rudder_deg"));
-      r.run.spec.heading = radians(num(z, "heading_deg"));
-      r.run.spec.first_side = num(z, "first_rudder_deg") < 0 ? -1 : 1;
-      r.run.execute_times = nums(z, "execute_times_s");
-      r.run.trajectory = trajectory_from_history(z.at("history"));
-      r.run.result = run_of(z);
-      r.measures.overshoots = nums(z, "overshoots_deg", units::kDegree);
-      r.measures.overshoot_times = nums(z, "overshoot_times_s");
-      r.measures.reach_times = nums(z, "reach_times_s");
-      r.measures.period = optional_num(z, "period_s");
-      p->zigzags.push_back(std::move(r));
-    }
-    if (const auto s = j.find("spiral"); s != j.end() && s->is_object()) {
-      SpiralResult spiral;
-      spiral.run.result = run_of(*s);
-      for (const auto& row : s->value("steps", ordered_json::array())) {
-        SpiralPoint q;
-        q.rudder = radians(num(row, "rudder_deg"));
-        q.steady_yaw_rate = radians(num(row, "steady_yaw_rate_deg_s"));
-        q.time_to_steady = num(row, "time_to_steady_s");
-        q.speed = num(row, "speed_kn") * units::kKnot;
-        q.drift = radians(num(row, "drift_deg"));
-        q.radius = optional_num(row, "radius_m");
-        q.steady = row.value("steady", false);
-        spiral.points.push_back(q);
-      }
-      p->spiral = std::move(spiral);
-    }
-    if (const auto x = j.find("xfit"); x != j.end() && x->is_object()) {
-      XFitResult fit;
-      for (const auto& row : x->value("rows", ordered_json::array())) {
-        XFitRow q;
-        q.speed = num(row, "speed_kn") * units::kKnot;
-        q.revolutions = num(row, "rpm") / 60;
-        fit.rows.push_back(q);
-      }
-      p->xfit = std::move(fit);
-    }
+    turning_circles_from_json(j, *p, out);
+    zigzags_from_json(j, *p, out);
+    if (const auto s = j.find("spiral"); s != j.end() && s->is_object()) p->spiral = spiral_from_json(*s);
+    if (const auto x = j.find("xfit"); x != j.end() && x->is_object()) p->xfit = xfit_from_json(*x);
   } catch (const std::exception& e) {
     throw InputError({{source, 0, "", std::string("not a results.json of shipman (") + e.what() + ")"}});
   }
