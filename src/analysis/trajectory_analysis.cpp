@@ -3,25 +3,29 @@
 #include <cmath>
 #include <functional>
 
+#include "core/root_finding.hpp"
+
 namespace shipman {
 namespace {
 
 constexpr double kQuarterTurn = 1.5707963267948966;
 
 /// First time at which f(t) >= 0, f < 0 at the first sample. FirstSample: a sample time;
-/// Interpolated: the crossing on the Hermite interpolant, by bisection.
+/// Interpolated: the crossing on the Hermite interpolant, by TOMS 748 to 4 eps relative
+/// (core/root_finding.hpp), the bracket's end where f >= 0; the sample time, as for
+/// FirstSample, when the root finder does not converge (it needs a state that is not
+/// finite for that).
 std::optional<double> first_crossing(const Trajectory& tr, const std::function<double(const State&)>& f,
                                      EventLocation location) {
   const auto& s = tr.samples();
   for (std::size_t i = 1; i < s.size(); ++i) {
     if (f(s[i].x) < 0) continue;
     if (location == EventLocation::FirstSample) return s[i].t;
-    double a = s[i - 1].t, b = s[i].t;
-    for (int k = 0; k < 80 && b - a > 1e-10; ++k) {
-      const double m = 0.5 * (a + b);
-      (f(tr.at(m)) >= 0 ? b : a) = m;
-    }
-    return b;
+    auto g = [&](double t) { return f(tr.at(t)); };
+    const double a = s[i - 1].t, b = s[i].t, ga = g(a), gb = g(b);
+    if (!(a < b && ga < 0 && gb >= 0)) return b;  // (the interpolant passes through the samples)
+    const auto root = bracketed_root(g, a, b, ga, gb);
+    return root ? root->hi : b;
   }
   return std::nullopt;
 }

@@ -1,21 +1,30 @@
 #include "shipman/model/straight_course.hpp"
 
+#include <boost/math/tools/roots.hpp>
 #include <cmath>
+#include <cstdint>
+#include <utility>
 
 namespace shipman {
 
 double solve_neutral_rudder(const std::function<double(double)>& yaw_moment, double start) {
-  double d = start;
-  for (int i = 0; i < 50; ++i) {
-    const double g = yaw_moment(d);
-    const double h = 1e-7;
-    const double dg = (yaw_moment(d + h) - yaw_moment(d - h)) / (2 * h);
-    if (dg == 0) break;
-    const double step = g / dg;
-    d -= step;
-    if (std::abs(step) < 1e-15) break;
+  // Newton's method as Boost.Math iterates it (newton_raphson_iterate: steps kept within
+  // the bracket it narrows), the slope by central differences, within a quarter turn of
+  // `start`, to 50 bits (a last step below 1.8e-15 relative), at most 50 steps.
+  constexpr double kStep = 1e-7;  // [rad], of the central difference
+  constexpr double kQuarterTurn = 1.5707963267948966;
+  double last = start;
+  auto moment_and_slope = [&](double d) {
+    last = d;
+    return std::pair{yaw_moment(d), (yaw_moment(d + kStep) - yaw_moment(d - kStep)) / (2 * kStep)};
+  };
+  std::uintmax_t steps = 50;
+  try {
+    return boost::math::tools::newton_raphson_iterate(moment_and_slope, start, start - kQuarterTurn,
+                                                      start + kQuarterTurn, 50, steps);
+  } catch (const boost::math::evaluation_error&) {
+    return last;  // no sign change found within the quarter turn: the last iterate, as documented
   }
-  return d;
 }
 
 std::optional<std::pair<double, double>> solve_straight_equilibrium(

@@ -1,9 +1,11 @@
 #include "shipman/propulsion/xfit.hpp"
 
 #include <Eigen/Dense>
+#include <boost/math/tools/roots.hpp>
 #include <cmath>
 #include <fmt/format.h>
 #include <algorithm>
+#include <cstdint>
 #include <functional>
 #include <optional>
 
@@ -13,23 +15,26 @@
 namespace shipman {
 namespace {
 
-/// Root of a continuous g on [a, b] by bisection, or nothing when g does not change sign.
-std::optional<double> bisect(const std::function<double(double)>& g, double a, double b) {
-  double ga = g(a), gb = g(b);
+/// The root of a continuous g on [a, b] (an advance ratio J) by Boost.Math's bisection to
+/// 1e-15 in J (about 5 ulps at J = 0.85), the midpoint of the last bracket; nothing when g
+/// does not change sign there. An InputError (open_water.J, in `source_file`) when 200
+/// halvings do not reach the tolerance (only a bracket far wider than a table's J can).
+/// Bisection, not TOMS 748: the X fit's J0 as bisection gives it, bit for bit, keeps every
+/// adaptive run as it was (one ulp of J0 moves their histories by more than 1e-9).
+std::optional<double> root_in(const std::function<double(double)>& g, double a, double b,
+                              const std::string& source_file) {
+  const double ga = g(a), gb = g(b);
   if (ga == 0) return a;
   if (gb == 0) return b;
   if ((ga > 0) == (gb > 0)) return std::nullopt;
-  for (int i = 0; i < 200 && b - a > 1e-15; ++i) {
-    const double m = 0.5 * (a + b);
-    const double gm = g(m);
-    if ((gm > 0) == (ga > 0)) {
-      a = m;
-      ga = gm;
-    } else {
-      b = m;
-    }
-  }
-  return 0.5 * (a + b);
+  auto close = [](double lo, double hi) { return hi - lo <= 1e-15; };
+  std::uintmax_t evaluations = 203;  // Boost counts 3 before its first halving: 200 halvings
+  const auto [lo, hi] = boost::math::tools::bisect(g, a, b, close, evaluations);
+  if (close(lo, hi)) return 0.5 * (lo + hi);
+  throw InputError({{source_file, 0, "open_water.J",
+                     fmt::format("the bisection for an operating point between J = {:.4f} and {:.4f} did not reach "
+                                 "1e-15 in 200 halvings (are the open-water curves finite there?)",
+                                 a, b)}});
 }
 
 }  // namespace
@@ -81,7 +86,7 @@ XFitResult fit_x_coefficients(const PropulsionData& data, double length, double 
   const double ua0 = u0 * (1 - w);
   // KT(J) rho n^2 D^4 = T0 with n = ua/(J D):  KT(J) rho ua^2 D^2 / J^2 - T0 = 0.
   auto thrust_gap = [&](double J) { return ow.kt(J) * rho * ua0 * ua0 * D * D / (J * J) - out.thrust0; };
-  const auto J0 = bisect(thrust_gap, j_low, j_high);
+  const auto J0 = root_in(thrust_gap, j_low, j_high, source_file);
   if (!J0)
     throw problem("open_water.J",
                   fmt::format("the open-water table (J {} to {}) does not reach the approach "
@@ -114,7 +119,7 @@ XFitResult fit_x_coefficients(const PropulsionData& data, double length, double 
         const double nn = ua / (j * D);
         return ow.kq(j) * rho * nn * nn * std::pow(D, 5) / out.torque0 - std::pow(nn / out.n0, type);
       };
-      const auto root = bisect(torque_gap, j_low, j_high);
+      const auto root = root_in(torque_gap, j_low, j_high, source_file);
       if (!root) {
         why = fmt::format("the power-plant law (TYPE = {}) has no operating point inside the open-water table (J {} to {})",
                           type, ow.kq.min_x(), ow.kq.max_x());

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/root_finding.hpp"
 #include "shipman/core/errors.hpp"
 #include "shipman/core/state.hpp"
 
@@ -44,17 +45,20 @@ std::array<double, 2> cross_flow(double k, double half_length, double v, double 
 }  // namespace
 
 double self_propulsion_revolutions(const std::function<double(double)>& net_thrust, double resistance) {
-  double lo = 0, hi = 1e-3;
-  while (hi < 1e4 && !(net_thrust(hi) >= resistance)) {
+  // A scan by factors of 1.5 for the first n with T(n) >= R, then TOMS 748 between it and
+  // the n before (core/root_finding.hpp).
+  auto excess = [&](double n) { return net_thrust(n) - resistance; };
+  double lo = 0, hi = 1e-3, above = excess(hi);
+  while (hi < 1e4 && !(above >= 0)) {
     lo = hi;
     hi *= 1.5;
+    above = excess(hi);
   }
   if (hi >= 1e4) return 0;
-  for (int i = 0; i < 200 && hi - lo > 1e-14 * hi; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (net_thrust(mid) >= resistance ? hi : lo) = mid;
-  }
-  return 0.5 * (lo + hi);
+  const double below = excess(lo);
+  if (!(below < 0)) return 0;  // T(0) >= R already: no n > 0 balances R
+  const auto root = bracketed_root(excess, lo, hi, below, above);
+  return root ? root->mid() : 0;
 }
 
 StoppingModel::StoppingModel(const HullModel& hull, const StoppingData& data)

@@ -14,8 +14,10 @@
 
 namespace shipman {
 
-/// The root of `yaw_moment(delta)` nearest `start` [rad], Newton with central differences;
-/// the last iterate when it stalls (the caller's analysis sees what it gives).
+/// The root of `yaw_moment(delta)` nearest `start` [rad]: Newton's method as Boost.Math
+/// iterates it (`newton_raphson_iterate`, within a quarter turn of `start`, to 50 bits,
+/// at most 50 steps), the slope by central differences; the last iterate when it stalls
+/// or finds no sign change (the caller's analysis sees what it gives).
 double solve_neutral_rudder(const std::function<double(double delta)>& yaw_moment, double start = 0);
 
 /// v [m/s] and delta [rad] with vdot = rdot = 0, from `accelerations(v, delta)` (the

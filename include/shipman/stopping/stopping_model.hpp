@@ -69,8 +69,10 @@ class StoppingModel {
 };
 
 /// The self-propulsion revolutions with `thrust(n)` the net thrust [N] at u0 of all
-/// propellers and `resistance` R(u0) [N]: the lowest n > 0 with thrust(n) = R (a scan, then
-/// bisection); 0 when there is none below 1e4 rev/s.
+/// propellers and `resistance` R(u0) [N]: the lowest n > 0 with thrust(n) = R (a scan by
+/// factors of 1.5 from 1e-3 rev/s, then TOMS 748 to 4 eps relative); 0 when there is none
+/// below 1e4 rev/s, when thrust(0) >= R, or when the root finder does not converge in 200
+/// evaluations.
 double self_propulsion_revolutions(const std::function<double(double)>& net_thrust, double resistance);
 
 }  // namespace shipman
