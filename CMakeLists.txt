@@ -74,7 +74,6 @@ set(SHIPMAN_ENGINE_SOURCES
   src/core/state.cpp
   src/core/atomic_file.cpp
   src/core/output_directory.cpp
-  src/core/heap_tuning.cpp
   src/core/provenance.cpp
   src/model/coefficients.cpp
   src/model/abkowitz.cpp
@@ -198,10 +197,19 @@ add_library(shipman INTERFACE)
 add_library(shipman::shipman ALIAS shipman)
 target_link_libraries(shipman INTERFACE shipman_engine shipman_plots)
 
+# glibc's heap as the programs set it (apps/common/heap_tuning.hpp): the CLI, the benchmarks
+# and the Python module's opt-in shipman.tune_heap() link it; the engine does not, and it is
+# not installed (docs/library.md section 1). Position-independent, for the module.
+add_library(shipman_heap_tuning STATIC apps/common/heap_tuning.cpp)
+set_target_properties(shipman_heap_tuning PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(shipman_heap_tuning PUBLIC ${PROJECT_SOURCE_DIR}/apps/common)
+target_link_libraries(shipman_heap_tuning PRIVATE shipman_warnings)
+
 add_executable(shipman_cli apps/shipman/main.cpp apps/shipman/study_command.cpp apps/shipman/standard_output.cpp
                apps/shipman/maneuver_selection.cpp apps/shipman/did_you_mean.cpp)
 set_target_properties(shipman_cli PROPERTIES OUTPUT_NAME shipman)
 target_link_libraries(shipman_cli PRIVATE shipman::plots CLI11::CLI11 fmt::fmt shipman_warnings)
+target_link_libraries(shipman_cli PRIVATE shipman_heap_tuning)
 
 # Installation: libraries, headers, the CLI, the bundled ships, the CMake package and the
 # pkg-config files (cmake/install.cmake; docs/library.md).

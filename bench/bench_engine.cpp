@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "shipman/core/atomic_file.hpp"
-#include "shipman/core/heap_tuning.hpp"
+#include "heap_tuning.hpp"
 #include "shipman/core/units.hpp"
 #include "shipman/integrate/classic_euler.hpp"
 #include "shipman/integrate/dopri5.hpp"

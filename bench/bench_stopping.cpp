@@ -7,7 +7,7 @@
 
 #include <string>
 
-#include "shipman/core/heap_tuning.hpp"
+#include "heap_tuning.hpp"
 #include "shipman/core/units.hpp"
 #include "shipman/io/ship_file.hpp"
 #include "shipman/maneuver/maneuvers.hpp"

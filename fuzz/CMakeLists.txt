@@ -13,6 +13,6 @@ set(cli_sources ${PROJECT_SOURCE_DIR}/apps/shipman/main.cpp ${PROJECT_SOURCE_DIR
     ${PROJECT_SOURCE_DIR}/apps/shipman/did_you_mean.cpp)
 add_executable(fuzz_cli_options fuzz_cli_options.cpp ${cli_sources})
 set_source_files_properties(${PROJECT_SOURCE_DIR}/apps/shipman/main.cpp PROPERTIES COMPILE_DEFINITIONS main=shipman_main)
-target_link_libraries(fuzz_cli_options PRIVATE shipman::plots CLI11::CLI11 fmt::fmt shipman_warnings)
+target_link_libraries(fuzz_cli_options PRIVATE shipman::plots shipman_heap_tuning CLI11::CLI11 fmt::fmt shipman_warnings)
 target_link_options(fuzz_cli_options PRIVATE -fsanitize=fuzzer)
 target_compile_definitions(fuzz_cli_options PRIVATE SHIPMAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

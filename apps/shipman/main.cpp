@@ -14,7 +14,7 @@
 #include <sstream>
 
 #include "shipman/core/errors.hpp"
-#include "shipman/core/heap_tuning.hpp"
+#include "heap_tuning.hpp"
 #include "shipman/core/output_directory.hpp"
 #include "shipman/core/provenance.hpp"
 #include "shipman/core/units.hpp"

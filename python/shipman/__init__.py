@@ -231,7 +231,7 @@ def imo(ship, *, classic: bool = False, **options) -> ImoResult:
 
 def tune_heap() -> None:
     """Sets glibc's heap as the shipman CLI does (large blocks from the main heap, kept for
-    reuse, transparent huge pages; shipman/core/heap_tuning.hpp). It changes malloc for the
+    reuse, transparent huge pages; apps/common/heap_tuning.hpp). It changes malloc for the
     whole Python process, so it is not done on import; a process that runs many predictions
     gains severalfold (bench/README.md). Call it once, before the first prediction."""
     _shipman.tune_heap()

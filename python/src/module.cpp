@@ -1,10 +1,13 @@
 // shipman._shipman: the extension module (docs/python.md). Bad input becomes
 // shipman.InputError (python/shipman/errors.py) carrying the library's problems, each
 // with file, line, key and message; an output that cannot be written, shipman.OutputError.
+// tune_heap is the programs' heap setting (apps/common/heap_tuning.hpp), not the engine's:
+// bound here so that a Python process can opt in, once, for the whole process.
 
 #include <exception>
 
 #include "binding.hpp"
+#include "heap_tuning.hpp"
 #include "shipman/core/errors.hpp"
 #include "shipman/core/provenance.hpp"
 
@@ -37,4 +40,7 @@ PYBIND11_MODULE(_shipman, m) {
   shipman::python::bind_ship(m);
   shipman::python::bind_prediction(m);
   shipman::python::bind_study(m);
+  m.def("tune_heap", &shipman::back_heap_with_huge_pages,
+        "glibc's heap as the CLI sets it (apps/common/heap_tuning.hpp): for the whole process, opt-in; call once, "
+        "first");
 }

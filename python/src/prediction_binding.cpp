@@ -13,7 +13,6 @@
 #include <pybind11/stl.h>
 
 #include "binding.hpp"
-#include "shipman/core/heap_tuning.hpp"
 #include "shipman/core/units.hpp"
 #include "shipman/io/results_json.hpp"
 #include "shipman/model/validate.hpp"
@@ -370,8 +369,6 @@ void bind_prediction(py::module_& m) {
   m.def("predict", &run_predict, py::arg("ship"), py::arg("spec"), py::arg("classic") = false,
         py::arg("options") = Settings{}, py::call_guard<py::gil_scoped_release>(),
         "Runs `spec` on `ship` with the CLI's options (classic, then [(NAME, TOML value)] of a study's [options])");
-  m.def("tune_heap", &back_heap_with_huge_pages,
-        "glibc's heap as the CLI sets it (shipman/core/heap_tuning.hpp): for the whole process; call once, first");
 }
 
 }  // namespace shipman::python

@@ -1,6 +1,9 @@
 #pragma once
-/// Heap settings for a program (the CLI, the benchmarks). Not for a library to call: they
-/// change glibc's malloc for the whole process.
+/// Heap settings for a program: the CLI, the benchmarks, and the Python module's explicit,
+/// opt-in `shipman.tune_heap()`. Not part of the engine library and not installed with
+/// its headers (target `shipman_heap_tuning`, CMakeLists.txt; docs/library.md section 1):
+/// they change glibc's malloc for the whole process, which a library must not do behind
+/// its caller's back.
 
 namespace shipman {
 

@@ -1,4 +1,4 @@
-#include "shipman/core/heap_tuning.hpp"
+#include "heap_tuning.hpp"
 
 #include <cstddef>
 #include <cstdint>
