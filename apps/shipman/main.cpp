@@ -12,7 +12,7 @@
 #include "exit_codes.hpp"
 #include "predict_command.hpp"
 #include "shipman/core/errors.hpp"
-#include "shipman/core/heap_tuning.hpp"
+#include "heap_tuning.hpp"
 #include "shipman/core/provenance.hpp"
 #include "standard_output.hpp"
 #include "study_command.hpp"
