@@ -312,11 +312,9 @@ add_test(NAME repo.published_ranges COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/
 add_test(NAME repo.results_excerpt COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/repo/results_excerpt.py ${SHIPMAN_EXE} ${PROJECT_SOURCE_DIR}/docs/results.md)
 # The layers include one way (docs/conventions.md, "Layers"): the component include graph has no cycle.
 add_test(NAME repo.include_graph COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/repo/include_graph.py ${PROJECT_SOURCE_DIR})
-# No source file over 600 lines (issue 22). Pending until the files still over it are split:
-# labelled `pending` and DISABLED (ctest lists it as not run); `python3
-# tests/repo/file_lengths.py .` prints the offenders. Remove DISABLED to make it strict.
+# No source file under src/, include/, apps/ or python/ over 600 lines (issue 22); it prints
+# the offenders.
 add_test(NAME repo.file_lengths COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/repo/file_lengths.py ${PROJECT_SOURCE_DIR})
-set_tests_properties(repo.file_lengths PROPERTIES LABELS pending DISABLED TRUE)
 
 # The Python module (issue 15, docs/python.md): pytest, against the module built in the tree
 # and the CLI, whose results it must equal.

@@ -8,7 +8,7 @@
 
 #include "report/html_page.hpp"
 #include "shipman/model/hull_model.hpp"
-#include "shipman/prediction.hpp"
+#include "shipman/prediction/results.hpp"
 
 namespace shipman::html {
 

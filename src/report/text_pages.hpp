@@ -8,7 +8,7 @@
 
 #include "report/report_document.hpp"
 #include "shipman/model/hull_model.hpp"
-#include "shipman/prediction.hpp"
+#include "shipman/prediction/results.hpp"
 
 namespace shipman::text {
 
