@@ -225,6 +225,227 @@ std::vector<GridAxis> read_grid(Problems& P, const toml::table& root, const toml
   return axes;
 }
 
+/// [study]: title, description and the base ship file (as written). Throws when there is
+/// no [study] or no base.
+std::string read_study_table(Problems& P, const toml::table& root, Study& study) {
+  const toml::table* st = root["study"].as_table();
+  if (!st) {
+    if (root.get("study")) P.add(line_of(*root.get("study")), "study", "expected a table [study]");
+    else P.add(0, "study", "missing section [study] (title and base ship file)");
+    P.throw_if_any();
+  }
+  const int st_line = line_of(*st);
+  check_keys(P, *st, "study", {"title", "base", "description"});
+  study.title = get_string(P, *st, "study", "title", true, st_line).value_or("");
+  study.description = get_string(P, *st, "study", "description", false, st_line).value_or("");
+  const auto base = get_string(P, *st, "study", "base", true, st_line);
+  if (!base) P.throw_if_any();
+  return *base;
+}
+
+/// The base ship file: its name in messages, its text, and the loader's reading of it.
+struct BaseFile {
+  std::string name;
+  std::string text;
+  ShipFile file;
+};
+
+/// The base ship file, read by the loader as it is (relative to `directory`); its
+/// problems, after the study's, are thrown.
+BaseFile read_base_file(Problems& P, const toml::table& root, Study& study, const std::filesystem::path& directory) {
+  const toml::table& st = *root["study"].as_table();
+  std::filesystem::path base_path(study.base_file);
+  if (base_path.is_relative()) base_path = directory / base_path;
+  study.base_path = base_path;
+  BaseFile base;
+  base.name = base_path.lexically_normal().string();
+  std::ifstream in(base_path, std::ios::binary);
+  if (!in) {
+    P.add(st.get("base") ? line_of(*st.get("base")) : line_of(st), "study.base",
+          fmt::format("cannot open the base ship file {} (does it exist and is it readable?)", base.name));
+    P.throw_if_any();
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  base.text = text.str();
+  try {
+    base.file = parse_ship_file(base.text, base.name);
+  } catch (const InputError& e) {  // the base file's problems, as they are, after the study's
+    for (const auto& p : e.problems()) P.add(p);
+    P.throw_if_any();
+    throw;
+  }
+  return base;
+}
+
+/// What the study has of its base ship: title, units, L, u0, the fingerprint and digests.
+void describe_base(Study& study, std::string_view text, const BaseFile& base) {
+  study.warnings = base.file.warnings;
+  study.ship_title = base.file.ship.title;
+  study.display = base.file.ship.display;
+  study.length = base.file.ship.particulars.length_between_perpendiculars;
+  study.approach_speed = base.file.ship.approach_speed;
+  study.fingerprint = fingerprint(text, base.text);
+  study.file_sha256 = sha256_hex(text);
+  study.base_sha256 = sha256_hex(base.text);
+}
+
+/// A point of the study: a named case, a grid point, or a named case at a grid point.
+struct Point {
+  std::string name;
+  CaseRole role;
+  std::vector<Override> overrides;
+};
+
+/// The grid's points as overrides, row-major (the first axis varies slowest).
+std::vector<std::vector<const Override*>> grid_points(const std::vector<GridAxis>& axes) {
+  std::vector<std::vector<const Override*>> points{{}};
+  for (const GridAxis& ax : axes) {
+    std::vector<std::vector<const Override*>> next;
+    for (const auto& p : points)
+      for (const Override& v : ax.values) {
+        next.push_back(p);
+        next.back().push_back(&v);
+      }
+    points = std::move(next);
+  }
+  return points;
+}
+
+/// The points: named cases, grid points, or both crossed; sets the study's kind. Throws
+/// when they would be more than a million.
+std::vector<Point> study_points(Problems& P, Study& study, const std::vector<NamedCase>& named,
+                                const std::vector<GridAxis>& axes) {
+  double total = std::max<std::size_t>(named.size(), 1);
+  for (const GridAxis& ax : axes) total *= static_cast<double>(ax.values.size());
+  if (total > 1e6) {
+    P.add(axes.empty() ? 0 : axes.front().line, "grid", fmt::format("{:.0f} cases; at most 1000000", total));
+    P.throw_if_any();
+  }
+  const auto points = grid_points(axes);
+  auto point_name = [](const std::vector<const Override*>& p) {
+    std::string s;
+    for (const Override* o : p) {
+      if (!s.empty()) s += ", ";
+      s += o->path.back().name + "=" + o->input.text;
+    }
+    return s;
+  };
+  auto copies = [](std::vector<Override>& ov, const auto& from) {
+    for (const auto& o : from) ov.push_back(make_override(o.key, o.path, o.value(), o.line));
+  };
+  std::vector<Point> out;
+  study.kind = named.empty() && axes.empty() ? "base" : axes.empty() ? "cases" : named.empty() ? "grid" : "cases x grid";
+  if (axes.empty()) {
+    for (const NamedCase& nc : named) out.push_back({nc.name, CaseRole::Named, nc.overrides});
+    return out;
+  }
+  const std::vector<NamedCase> alone{{"", 0, {}}};  // the grid without named cases
+  for (const NamedCase& nc : named.empty() ? alone : named)
+    for (const auto& p : points) {
+      std::vector<Override> ov;
+      copies(ov, nc.overrides);
+      for (const Override* o : p) ov.push_back(make_override(o->key, o->path, o->value(), o->line));
+      if (named.empty()) out.push_back({point_name(p), CaseRole::Grid, std::move(ov)});
+      else out.push_back({nc.name + ": " + point_name(p), CaseRole::Named, std::move(ov)});
+    }
+  return out;
+}
+
+/// Builds the cases in order, each validated, and tells the observer after each.
+struct CaseBuilder {
+  const Context& c;
+  Study& study;
+  const Problems& P;
+  const StudyLoadObserver& observer;
+  std::vector<InputProblem> problems;
+  std::size_t total_cases = 0;  // known before the cases are built
+
+  void built() {
+    if (study.cases.size() == 1 && observer.first_case && problems.empty() && !P.any() &&
+        study.cases.front().invalid.empty())
+      observer.first_case(study, total_cases);
+    if (observer.progress) observer.progress(study.cases.size(), total_cases);
+  }
+  void add(const std::string& name, CaseRole role, const std::vector<Override>& ov) {
+    study.cases.push_back(build_case(c, study.cases.size(), name, role, ov, problems));
+    built();
+  }
+  /// A Monte-Carlo sample: a case whose inputs the loader rejects is kept as invalid.
+  void add_sample(const std::string& name, const std::vector<Override>& ov) {
+    std::vector<InputProblem> sample_problems;
+    study.cases.push_back(build_case(c, study.cases.size(), name, CaseRole::Sample, ov, sample_problems));
+    if (!sample_problems.empty()) {
+      std::string why = "inputs rejected by the ship-file loader:";
+      for (const auto& p : sample_problems) why += " " + p.key + ": " + p.message + ";";
+      why.pop_back();
+      study.cases.back().invalid = why;
+    }
+    built();
+  }
+};
+
+/// Monte-Carlo around each point (docs/study.md section 3.4): the kind, the bounds, no key
+/// both set by a point and sampled, the sampling lines of the report; the number of cases.
+std::size_t check_monte_carlo(Problems& P, const toml::table& root, Study& study, std::vector<Point>& points,
+                              const std::vector<Sampled>& sampled) {
+  const bool combined = !points.empty();
+  if (!combined) points.push_back({"", CaseRole::Base, {}});
+  study.kind = combined ? "monte_carlo x " + study.kind : "monte_carlo";
+  const double total = static_cast<double>(points.size()) * (static_cast<double>(study.sample_count) + 1);
+  if (total > 1e6)
+    P.add(line_of(*root.get("monte_carlo")), "monte_carlo.count",
+          fmt::format("{} points x ({} samples + the nominal case) = {:.0f} cases; at most 1000000", points.size(),
+                      study.sample_count, total));
+  for (const Sampled& s : sampled)
+    for (const Point& pt : points)
+      if (std::any_of(pt.overrides.begin(), pt.overrides.end(), [&](const Override& o) { return o.key == s.key; })) {
+        P.add(s.line, s.key,
+              fmt::format("sampled by [monte_carlo] and set by {} \"{}\": a key is either set by the cases and grid or "
+                          "sampled around them, not both",
+                          pt.role == CaseRole::Grid ? "the grid point" : "the case", pt.name));
+        break;
+      }
+  P.throw_if_any();
+  for (const Sampled& s : sampled) {
+    const std::string u = s.unit.empty() ? "" : " " + s.unit;
+    study.sampling.push_back(s.normal ? fmt::format("{}: normal, mean {}{}, sd {}{}", s.key, s.mean, u, s.spread, u)
+                                      : fmt::format("{}: uniform, {}{} to {}{}", s.key, s.lo, u, s.hi, u));
+  }
+  return static_cast<std::size_t>(total);
+}
+
+/// The nominal case and `count` samples per point, sample k drawing from
+/// StudyRandom(seed, k) at every point (common random numbers).
+void build_monte_carlo(CaseBuilder& b, const std::vector<Point>& points, const std::vector<Sampled>& sampled) {
+  auto sampled_override = [&](const Sampled& s, double v) {
+    if (s.unit.empty()) return make_override(s.key, s.path, toml::value<double>(v), s.line);
+    return make_override(s.key, s.path, toml::value<std::string>(fmt::format("{} {}", v, s.unit)), s.line);
+  };
+  for (const Point& pt : points) {
+    const std::string prefix = pt.name.empty() ? "" : pt.name + ": ";
+    auto with_point = [&](std::vector<Override> drawn) {
+      std::vector<Override> ov;
+      for (const Override& o : pt.overrides) ov.push_back(make_override(o.key, o.path, o.value(), o.line));
+      for (Override& o : drawn) ov.push_back(std::move(o));
+      return ov;
+    };
+    std::vector<Override> nominal;
+    for (const Sampled& s : sampled) nominal.push_back(sampled_override(s, s.mean));
+    b.add(prefix + "nominal", CaseRole::Nominal, with_point(std::move(nominal)));
+    if (!b.problems.empty()) break;
+    for (std::size_t k = 1; k <= b.study.sample_count; ++k) {
+      StudyRandom rng(*b.study.seed, k);
+      std::vector<Override> ov;
+      for (const Sampled& s : sampled) {
+        const double v = s.normal ? s.mean + s.spread * rng.normal() : s.lo + (s.hi - s.lo) * rng.uniform();
+        ov.push_back(sampled_override(s, v));
+      }
+      b.add_sample(fmt::format("{}sample {}", prefix, k), with_point(std::move(ov)));
+    }
+  }
+}
+
 }  // namespace
 
 Study parse_study(std::string_view text, const std::string& name, const std::filesystem::path& directory,
@@ -240,63 +461,18 @@ Study parse_study(std::string_view text, const std::string& name, const std::fil
   Study study;
   study.file = name;
   check_keys(P, root, "", {"study", "options", "maneuvers", "case", "grid", "monte_carlo", "output"});
-
-  // [study]
-  const toml::table* st = root["study"].as_table();
-  if (!st) {
-    if (root.get("study")) P.add(line_of(*root.get("study")), "study", "expected a table [study]");
-    else P.add(0, "study", "missing section [study] (title and base ship file)");
-    P.throw_if_any();
-  }
-  const int st_line = line_of(*st);
-  check_keys(P, *st, "study", {"title", "base", "description"});
-  study.title = get_string(P, *st, "study", "title", true, st_line).value_or("");
-  study.description = get_string(P, *st, "study", "description", false, st_line).value_or("");
-  const auto base = get_string(P, *st, "study", "base", true, st_line);
-  if (!base) P.throw_if_any();
-
-  // The base ship file, read by the loader as it is.
-  study.base_file = *base;
-  std::filesystem::path base_path(*base);
-  if (base_path.is_relative()) base_path = directory / base_path;
-  study.base_path = base_path;
-  const std::string base_name = base_path.lexically_normal().string();
-  std::ifstream in(base_path, std::ios::binary);
-  if (!in) {
-    P.add(st->get("base") ? line_of(*st->get("base")) : st_line, "study.base",
-          fmt::format("cannot open the base ship file {} (does it exist and is it readable?)", base_name));
-    P.throw_if_any();
-  }
-  std::ostringstream base_text_stream;
-  base_text_stream << in.rdbuf();
-  const std::string base_text = base_text_stream.str();
-  const ShipFile base_file = [&] {
-    try {
-      return parse_ship_file(base_text, base_name);
-    } catch (const InputError& e) {  // the base file's problems, as they are, after the study's
-      for (const auto& p : e.problems()) P.add(p);
-      P.throw_if_any();
-      throw;
-    }
-  }();
-  study.warnings = base_file.warnings;
-  study.ship_title = base_file.ship.title;
-  study.display = base_file.ship.display;
-  study.length = base_file.ship.particulars.length_between_perpendiculars;
-  study.approach_speed = base_file.ship.approach_speed;
-  study.fingerprint = fingerprint(text, base_text);
-  study.file_sha256 = sha256_hex(text);
-  study.base_sha256 = sha256_hex(base_text);
-  toml::table base_table = toml::parse(base_text, base_name);
+  study.base_file = read_study_table(P, root, study);
+  const BaseFile base = read_base_file(P, root, study, directory);
+  describe_base(study, text, base);
+  toml::table base_table = toml::parse(base.text, base.name);
   study.coefficient_scale = base_table["model"]["coefficient_scale"].value<double>().value_or(1.0);
 
   Context c;
   c.study_name = name;
-  c.base_name = base_name;
+  c.base_name = base.name;
   c.study_root = &root;
-  c.base = &base_file;
-  for (const auto& w : base_file.warnings) c.base_warnings.push_back(strip_location(w, base_name));
-
+  c.base = &base.file;
+  for (const auto& w : base.file.warnings) c.base_warnings.push_back(strip_location(w, base.name));
   // [maneuvers]: replaces the base file's.
   if (const toml::node* m = root.get("maneuvers")) {
     if (!m->is_table()) P.add(line_of(*m), "maneuvers", "expected a table [maneuvers] (as in a ship file)");
@@ -318,147 +494,21 @@ Study parse_study(std::string_view text, const std::string& name, const std::fil
   if (monte_carlo) P.throw_if_any();
 
   // Every case, validated before any runs.
-  std::vector<InputProblem> problems;
-  std::size_t total_cases = 0;  // known before the cases are built (below)
-  auto built = [&] {  // the observer's calls after each case
-    if (study.cases.size() == 1 && observer.first_case && problems.empty() && !P.any() &&
-        study.cases.front().invalid.empty())
-      observer.first_case(study, total_cases);
-    if (observer.progress) observer.progress(study.cases.size(), total_cases);
-  };
-  auto add_case = [&](const std::string& cname, CaseRole role, const std::vector<Override>& ov) {
-    study.cases.push_back(build_case(c, study.cases.size(), cname, role, ov, problems));
-    built();
-  };
-  // The points: named cases, grid points, or both crossed (row-major: the first axis
-  // varies slowest).
-  struct Point {
-    std::string name;
-    CaseRole role;
-    std::vector<Override> overrides;
-  };
-  std::vector<Point> points_list;
-  {
-    double total = std::max<std::size_t>(named.size(), 1);
-    for (const GridAxis& ax : axes) total *= static_cast<double>(ax.values.size());
-    if (total > 1e6) {
-      P.add(axes.empty() ? 0 : axes.front().line, "grid", fmt::format("{:.0f} cases; at most 1000000", total));
-      P.throw_if_any();
-    }
-    std::vector<std::vector<const Override*>> points{{}};
-    for (const GridAxis& ax : axes) {
-      std::vector<std::vector<const Override*>> next;
-      for (const auto& p : points)
-        for (const Override& v : ax.values) {
-          next.push_back(p);
-          next.back().push_back(&v);
-        }
-      points = std::move(next);
-    }
-    auto point_name = [](const std::vector<const Override*>& p) {
-      std::string s;
-      for (const Override* o : p) {
-        if (!s.empty()) s += ", ";
-        s += o->path.back().name + "=" + o->input.text;
-      }
-      return s;
-    };
-    if (named.empty() && axes.empty()) {
-      study.kind = "base";
-    } else if (axes.empty()) {
-      study.kind = "cases";
-      for (const NamedCase& nc : named) points_list.push_back({nc.name, CaseRole::Named, nc.overrides});
-    } else if (named.empty()) {
-      study.kind = "grid";
-      for (const auto& p : points) {
-        std::vector<Override> ov;
-        for (const Override* o : p) ov.push_back(make_override(o->key, o->path, o->value(), o->line));
-        points_list.push_back({point_name(p), CaseRole::Grid, std::move(ov)});
-      }
-    } else {
-      study.kind = "cases x grid";
-      for (const NamedCase& nc : named)
-        for (const auto& p : points) {
-          std::vector<Override> ov;
-          for (const Override& o : nc.overrides) ov.push_back(make_override(o.key, o.path, o.value(), o.line));
-          for (const Override* o : p) ov.push_back(make_override(o->key, o->path, o->value(), o->line));
-          points_list.push_back({nc.name + ": " + point_name(p), CaseRole::Named, std::move(ov)});
-        }
-    }
-  }
+  std::vector<Point> points = study_points(P, study, named, axes);
+  CaseBuilder b{c, study, P, observer, {}, 0};
   if (monte_carlo) {
-    // Monte-Carlo around each point (docs/study.md section 3.4): the nominal case and
-    // `count` samples per named case or grid point, sample k drawing from StudyRandom(seed, k)
-    // at every point (common random numbers).
-    const bool combined = !points_list.empty();
-    if (!combined) points_list.push_back({"", CaseRole::Base, {}});
-    study.kind = combined ? "monte_carlo x " + study.kind : "monte_carlo";
-    const double total = static_cast<double>(points_list.size()) * (static_cast<double>(study.sample_count) + 1);
-    if (total > 1e6)
-      P.add(line_of(*root.get("monte_carlo")), "monte_carlo.count",
-            fmt::format("{} points x ({} samples + the nominal case) = {:.0f} cases; at most 1000000", points_list.size(),
-                        study.sample_count, total));
-    for (const Sampled& s : sampled)
-      for (const Point& pt : points_list)
-        if (std::any_of(pt.overrides.begin(), pt.overrides.end(), [&](const Override& o) { return o.key == s.key; })) {
-          P.add(s.line, s.key,
-                fmt::format("sampled by [monte_carlo] and set by {} \"{}\": a key is either set by the cases and grid or "
-                            "sampled around them, not both",
-                            pt.role == CaseRole::Grid ? "the grid point" : "the case", pt.name));
-          break;
-        }
-    P.throw_if_any();
-    total_cases = static_cast<std::size_t>(total);
-    auto sampled_override = [&](const Sampled& s, double v) {
-      if (s.unit.empty()) return make_override(s.key, s.path, toml::value<double>(v), s.line);
-      return make_override(s.key, s.path, toml::value<std::string>(fmt::format("{} {}", v, s.unit)), s.line);
-    };
-    for (const Sampled& s : sampled) {
-      const std::string u = s.unit.empty() ? "" : " " + s.unit;
-      study.sampling.push_back(s.normal ? fmt::format("{}: normal, mean {}{}, sd {}{}", s.key, s.mean, u, s.spread, u)
-                                        : fmt::format("{}: uniform, {}{} to {}{}", s.key, s.lo, u, s.hi, u));
-    }
-    for (const Point& pt : points_list) {
-      const std::string prefix = pt.name.empty() ? "" : pt.name + ": ";
-      auto with_point = [&](std::vector<Override> drawn) {
-        std::vector<Override> ov;
-        for (const Override& o : pt.overrides) ov.push_back(make_override(o.key, o.path, o.value(), o.line));
-        for (Override& o : drawn) ov.push_back(std::move(o));
-        return ov;
-      };
-      std::vector<Override> nominal;
-      for (const Sampled& s : sampled) nominal.push_back(sampled_override(s, s.mean));
-      add_case(prefix + "nominal", CaseRole::Nominal, with_point(std::move(nominal)));
-      if (!problems.empty()) break;
-      for (std::size_t k = 1; k <= study.sample_count; ++k) {
-        StudyRandom rng(*study.seed, k);
-        std::vector<Override> ov;
-        for (const Sampled& s : sampled) {
-          const double v = s.normal ? s.mean + s.spread * rng.normal() : s.lo + (s.hi - s.lo) * rng.uniform();
-          ov.push_back(sampled_override(s, v));
-        }
-        std::vector<InputProblem> sample_problems;
-        study.cases.push_back(build_case(c, study.cases.size(), fmt::format("{}sample {}", prefix, k), CaseRole::Sample,
-                                         with_point(std::move(ov)), sample_problems));
-        if (!sample_problems.empty()) {
-          std::string why = "inputs rejected by the ship-file loader:";
-          for (const auto& p : sample_problems) why += " " + p.key + ": " + p.message + ";";
-          why.pop_back();
-          study.cases.back().invalid = why;
-        }
-        built();
-      }
-    }
-  } else if (points_list.empty()) {
-    total_cases = 1;
-    add_case("base", CaseRole::Base, {});
+    b.total_cases = check_monte_carlo(P, root, study, points, sampled);
+    build_monte_carlo(b, points, sampled);
+  } else if (points.empty()) {
+    b.total_cases = 1;
+    b.add("base", CaseRole::Base, {});
   } else {
-    total_cases = points_list.size();
-    for (const Point& pt : points_list) add_case(pt.name, pt.role, pt.overrides);
+    b.total_cases = points.size();
+    for (const Point& pt : points) b.add(pt.name, pt.role, pt.overrides);
   }
-  if (P.any() || !problems.empty()) {
+  if (P.any() || !b.problems.empty()) {
     std::vector<InputProblem> all = P.list();
-    for (auto& p : once_each(problems)) all.push_back(std::move(p));
+    for (auto& p : once_each(b.problems)) all.push_back(std::move(p));
     throw InputError(all);
   }
   return study;
