@@ -8,6 +8,7 @@
 #include "shipman/core/errors.hpp"
 #include "shipman/io/ship_overrides.hpp"
 #include "shipman/model/validate.hpp"
+#include "shipman/prediction/validate.hpp"
 
 namespace shipman::cli {
 

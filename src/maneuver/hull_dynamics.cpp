@@ -1,5 +1,6 @@
 #include "shipman/maneuver/dynamics.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 
@@ -19,6 +20,13 @@ std::string readable(double x, int decimals) {
 }  // namespace
 
 std::optional<RunResult> HullDynamics::check(const Instant<Vector>& from, const Instant<Vector>& to) const {
+  // The step of every run: the bounds below all hold (tested as they are below, in one
+  // expression, before any state is copied or any text is made).
+  const Vector& y = to.x;
+  if (std::all_of(y.begin(), y.end(), [](double c) { return std::isfinite(c); }) && y[kU] > 0 &&
+      !(y[kU] > 2 * model_.approach_speed()) && !(std::abs(y[kR]) * model_.length() > 2 * y[kU]) &&
+      !(std::abs(y[kV]) > y[kU]))
+    return std::nullopt;
   const State x = State::from(to.x), x_ = State::from(from.x);
   const double t = to.t, t_ = from.t;
   auto describe_state = [&](const State& s, double rudder) {
