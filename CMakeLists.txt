@@ -64,9 +64,9 @@ endif()
 #                    the text report, the prediction, IMO, studies (no plots);
 #   shipman::plots   PLplot figures, the HTML report with its inlined plots, study plots;
 #   shipman::shipman both, for existing users.
-# Static, not shared: no ABI to keep stable across 0.x versions, no rpath to manage, and the
-# CLI and benchmarks keep today's non-PIC code; a consumer pays only fmt and toml++ at link
-# time, which find_package(shipman) and pkg-config name for it. One source file per line.
+# Static, not shared: no ABI to keep stable across 0.x versions, no rpath to manage; a
+# consumer pays only fmt and toml++ at link time, which find_package(shipman) and
+# pkg-config name for it. One source file per line.
 set(SHIPMAN_ENGINE_SOURCES
   src/core/errors.cpp
   src/core/units.cpp
@@ -168,22 +168,17 @@ target_link_libraries(shipman_engine
   PUBLIC nlohmann_json::nlohmann_json
   PRIVATE nettle tomlplusplus::tomlplusplus fmt::fmt
           $<BUILD_INTERFACE:Eigen3::Eigen> $<BUILD_INTERFACE:Boost::boost> $<BUILD_INTERFACE:shipman_warnings>)
+# One engine, position-independent, for the CLI, the benchmarks, the tests and the Python
+# module alike (and for a user's own shared library). -fno-semantic-interposition keeps
+# what PIC alone costs away: without it GCC may not inline or bind locally a call to one
+# of the engine's own exported functions (another library could interpose it), and the
+# standard set took 4-8 % more CPU; with it the difference is within the noise
+# (bench/README.md, "One engine, position-independent"). No shared object interposes the
+# engine's symbols, so nothing relies on interposition.
+set_target_properties(shipman_engine PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_options(shipman_engine PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-semantic-interposition>)
 
-# The Python module needs position-independent code. The engine above keeps the code the
-# CLI and the benchmarks were timed with; the module links a PIC build of the same sources
-# (or the engine itself when the whole build is PIC, as `pip install .` configures it).
 include(cmake/python_module.cmake)
-if(SHIPMAN_PYTHON_MODULE AND NOT CMAKE_POSITION_INDEPENDENT_CODE)
-  add_library(shipman_engine_pic STATIC EXCLUDE_FROM_ALL ${SHIPMAN_ENGINE_SOURCES})
-  set_target_properties(shipman_engine_pic PROPERTIES POSITION_INDEPENDENT_CODE ON)
-  target_compile_features(shipman_engine_pic PUBLIC cxx_std_20)
-  target_include_directories(shipman_engine_pic PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_BINARY_DIR}/generated)
-  target_link_libraries(shipman_engine_pic
-    PUBLIC nlohmann_json::nlohmann_json
-    PRIVATE nettle tomlplusplus::tomlplusplus fmt::fmt Eigen3::Eigen Boost::boost shipman_warnings)
-elseif(SHIPMAN_PYTHON_MODULE)
-  add_library(shipman_engine_pic ALIAS shipman_engine)
-endif()
 
 add_library(shipman_plots STATIC ${SHIPMAN_PLOTS_SOURCES})
 add_library(shipman::plots ALIAS shipman_plots)

@@ -10,7 +10,7 @@ pybind11_add_module(_shipman MODULE
   src/prediction_binding.cpp
   src/study_binding.cpp
 )
-target_link_libraries(_shipman PRIVATE shipman_engine_pic shipman_heap_tuning shipman_warnings)
+target_link_libraries(_shipman PRIVATE shipman_engine shipman_heap_tuning shipman_warnings)
 set(SHIPMAN_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/shipman)
 set_target_properties(_shipman PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${SHIPMAN_PYTHON_PACKAGE_DIR})
 
