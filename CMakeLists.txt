@@ -83,6 +83,8 @@ set(SHIPMAN_ENGINE_SOURCES
   src/model/term_kernel.cpp
   src/model/force_terms.cpp
   src/model/validate.cpp
+  src/model/validate_abkowitz.cpp
+  src/model/validate_mmg.cpp
   src/model/validate_stopping.cpp
   src/model/published_ranges.cpp
   src/model/slipstream.cpp
@@ -103,6 +105,8 @@ set(SHIPMAN_ENGINE_SOURCES
   src/analysis/stability.cpp
   src/analysis/trajectory_analysis.cpp
   src/io/ship_file.cpp
+  src/io/ship_hull_abkowitz.cpp
+  src/io/ship_hull_mmg.cpp
   src/io/ship_coefficients.cpp
   src/io/ship_propulsion.cpp
   src/io/ship_maneuvers.cpp

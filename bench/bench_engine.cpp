@@ -43,7 +43,7 @@ const ShipFile& mariner_file() {
 /// The model with the fitted X coefficients, as predict() builds it.
 const AbkowitzModel& mariner_model() {
   static const AbkowitzModel model =
-      *prediction_model(predict(mariner_file().ship, PredictionSpec{}, PredictionOptions{})).abkowitz();
+      *prediction_model(predict(mariner_file().ship, PredictionSpec{}, PredictionOptions{})).get_if<AbkowitzModel>();
   return model;
 }
 
@@ -245,7 +245,7 @@ const StateVector& kvlcc2_turning_state() {
 /// One MMG right-hand side, MmgModel::rates: hull, propeller (wake, K_T) and rudder (inflow,
 /// normal force) forces, the midship mass matrix, the pose rates.
 void BM_MmgRates(benchmark::State& state) {
-  time_rates(state, *kvlcc2_hull_model().mmg(), kvlcc2_turning_state(), units::rad(35.0));
+  time_rates(state, *kvlcc2_hull_model().get_if<MmgModel>(), kvlcc2_turning_state(), units::rad(35.0));
 }
 BENCHMARK(BM_MmgRates);
 

@@ -115,11 +115,12 @@ Prediction predict(const ShipData& ship, const PredictionSpec& spec,
   p.ship = ship;
   p.spec = spec;
   p.options = options;
-  p.coefficients = ship.coefficients;
+  if (const AbkowitzData* a = ship.model_as<AbkowitzData>()) p.coefficients = a->coefficients;
   const double L = ship.particulars.length_between_perpendiculars;
   const double u0 = ship.approach_speed;
-  if (ship.propulsion) {
-    p.xfit = fit_x_coefficients(*ship.propulsion, L, u0, *ship.particulars.propeller_diameter,
+  if (const PropulsionData* prop = propulsion_of(ship)) {
+    // The X fit: an Abkowitz ship with resistance and propeller data (docs/model.md section 5).
+    p.xfit = fit_x_coefficients(*prop, L, u0, *ship.particulars.propeller_diameter,
                                 options.interpolation, source_file, ship.particulars.propeller_count);
     for (const auto& w : p.xfit->warnings)
       if (std::find(p.warnings.begin(), p.warnings.end(), w) == p.warnings.end()) p.warnings.push_back(w);
@@ -173,7 +174,7 @@ Prediction predict(const ShipData& ship, const PredictionSpec& spec,
   };
   if (const std::string gear = steering_gear_warning(ship.steering); !gear.empty())
     p.warnings.push_back(cite("steering.rate") + ": " + gear);
-  if (const auto& tp = ship.forms.thrust_polynomial; tp && tp->approach_revolutions)
+  if (const ThrustPolynomialPropulsion* tp = thrust_polynomial_of(ship); tp && tp->approach_revolutions)
     if (const std::string w = approach_balance_warning(*tp, u0); !w.empty())
       p.warnings.push_back(cite("propulsion.revolutions") + ": " + w);
   if (std::abs(p.initial_rudder) > units::rad(5.0))

@@ -31,7 +31,7 @@ HistoryRowBytes history_row_bytes() { return {}; }
 
 TurnRate linear_turn_rate(const ShipData& ship) {
   const double L = ship.particulars.length_between_perpendiculars, u0 = ship.approach_speed;
-  const HullModel model = hull_model(ship, ship.coefficients);
+  const HullModel model = hull_model(ship);
   const Coefficients c = model.linear_derivatives();
   const Stability s = linear_stability(c, L, u0, 0);
   TurnRate rate;

@@ -4,6 +4,7 @@ add_executable(shipman_tests
   unit/test_units.cpp
   unit/test_model.cpp
   unit/test_mmg_model.cpp
+  unit/test_hull_registry.cpp
   unit/test_rudder.cpp
   unit/test_integrators.cpp
   unit/test_analysis.cpp

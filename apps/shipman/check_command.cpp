@@ -47,14 +47,8 @@ int run_check(const std::string& path) {
   }
   // How the surge force is made (docs/ship-file.md, [propulsion]; an MMG ship: its propeller).
   const HullModel hull = prediction_model(p);
-  const std::string surge = hull.mmg() ? fmt::format("MMG model, self-propulsion n_P = {:.4g} rev/s ({})",
-                                                     hull.mmg()->revolutions(),
-                                                     hull.mmg()->self_propulsion().solved ? "solved for X = 0 at u0"
-                                                                                          : "given")
-                            : file.ship.propulsion ? "with X fit"
-                            : file.ship.forms.thrust_polynomial
-                                ? fmt::format("thrust polynomial at n0 = {:.4g} rev/s", prediction_model(p).approach_revolutions())
-                                : "without X fit";
+  const std::string summary = hull.visit([](const auto& model) { return model.surge_summary(); });
+  const std::string surge = p.xfit ? "with X fit" : !summary.empty() ? summary : "without X fit";
   print(fmt::format("{}: OK: \"{}\", L = {:.2f} m, u0 = {:.2f} kn, {}\n", path, file.ship.title,
                     file.ship.particulars.length_between_perpendiculars, file.ship.approach_speed / units::kKnot,
                     surge));

@@ -356,7 +356,9 @@ ordered_json provenance_json(const Prediction& p) {
 ordered_json options_json(const Prediction& p) {
   ordered_json o;
   integrator_json(o, p.options.integrator);
-  o["speed_scaling"] = name_of(p.ship.scaling);
+  // An MMG ship has no speed scaling to choose; the field keeps its default, as it always has.
+  const AbkowitzData* abkowitz = p.ship.model_as<AbkowitzData>();
+  o["speed_scaling"] = name_of(abkowitz ? abkowitz->scaling : SpeedScaling::ForwardSpeed);
   o["open_water_interpolation"] = name_of(p.options.interpolation);
   o["events"] = name_of(p.options.events);
   o["printed_distances"] = name_of(p.options.printed_distances);
@@ -369,8 +371,30 @@ ordered_json options_json(const Prediction& p) {
   return o;
 }
 
+/// How the model is made (docs/ship-file.md: [model], [propulsion], [rudder]; docs/results.md),
+/// one overload per model, each writing the same keys in the same order.
+void model_json(ordered_json& s, const Prediction& p, const AbkowitzModel& model) {
+  const AbkowitzData& a = *p.ship.model_as<AbkowitzData>();
+  s["rigid_body"] = name_of(a.rigid_body.terms);
+  s["surge_force"] = a.propulsion ? "fit" : a.forms.thrust_polynomial ? "thrust_polynomial" : "given";
+  s["rudder_inflow"] = a.forms.slipstream ? "slipstream" : "ship";
+  s["approach_revolutions_rev_s"] = p.xfit                      ? number(p.xfit->n0)
+                                    : a.forms.thrust_polynomial ? number(model.approach_revolutions())
+                                                                : ordered_json(nullptr);
+  s["model"] = AbkowitzData::kType;
+  s["coefficients_kind"] = "model";
+}
+/// An MMG ship carries its rigid body apart and its own propeller and rudder.
+void model_json(ordered_json& s, const Prediction&, const MmgModel& model) {
+  s["rigid_body"] = "separate";
+  s["surge_force"] = "mmg";
+  s["rudder_inflow"] = "mmg";
+  s["approach_revolutions_rev_s"] = number(model.approach_revolutions());
+  s["model"] = MmgParameters::kType;
+  s["coefficients_kind"] = "linear_derivatives";
+}
+
 ordered_json ship_json(const Prediction& p, const HullModel& hull) {
-  const MmgModel* mmg = hull.mmg();
   ordered_json s;
   s["length_between_perpendiculars_m"] = number(p.ship.particulars.length_between_perpendiculars);
   s["beam_m"] = number(p.ship.particulars.beam);
@@ -379,20 +403,7 @@ ordered_json ship_json(const Prediction& p, const HullModel& hull) {
   s["rudder_rate_deg_s"] = given_degrees(p.ship.steering.rate);
   s["rudder_time_lag_s"] = number(p.ship.steering.time_lag);
   s["max_rudder_deg"] = given_degrees(p.ship.steering.max_angle);
-  // How the model is made (docs/ship-file.md: [model], [propulsion], [rudder]); an MMG
-  // ship carries its rigid body apart and its own propeller and rudder (docs/results.md).
-  s["rigid_body"] = mmg ? "separate" : name_of(p.ship.rigid_body.terms);
-  s["surge_force"] = mmg                            ? "mmg"
-                     : p.ship.propulsion            ? "fit"
-                     : p.ship.forms.thrust_polynomial ? "thrust_polynomial"
-                                                      : "given";
-  s["rudder_inflow"] = mmg ? "mmg" : p.ship.forms.slipstream ? "slipstream" : "ship";
-  s["approach_revolutions_rev_s"] =
-      p.xfit ? number(p.xfit->n0)
-      : (mmg || p.ship.forms.thrust_polynomial) ? number(hull.approach_revolutions())
-                                                : ordered_json(nullptr);
-  s["model"] = mmg ? "mmg" : "abkowitz";
-  s["coefficients_kind"] = mmg ? "linear_derivatives" : "model";
+  hull.visit([&](const auto& model) { model_json(s, p, model); });
   return s;
 }
 
@@ -428,17 +439,19 @@ ordered_json xfit_json(const XFitResult& x) {
 /// The coefficients as used; for an MMG ship, which has no expansion, its linear
 /// derivatives on the approach course, those the stability is computed from
 /// (ship.coefficients_kind = "linear_derivatives").
+void coefficients_json(ordered_json& c, const Prediction& p, const AbkowitzModel&) {
+  for (const auto& column : p.coefficients.report_columns())
+    for (const Monomial& m : column) c[monomial_name(m)] = number(p.coefficients.get(m));
+}
+void coefficients_json(ordered_json& c, const Prediction&, const MmgModel& model) {
+  using enum Coef;
+  const Coefficients d = model.linear_derivatives();
+  for (const Coef k : {XUDOT, XU, YVDOT, YRDOT, YV, YR, YD, NVDOT, NRDOT, NV, NR, ND})
+    c[monomial_name(monomial_of(k))] = number(d[k]);
+}
 ordered_json coefficients_json(const Prediction& p, const HullModel& hull) {
   ordered_json c;
-  if (hull.mmg()) {
-    using enum Coef;
-    const Coefficients d = hull.linear_derivatives();
-    for (const Coef k : {XUDOT, XU, YVDOT, YRDOT, YV, YR, YD, NVDOT, NRDOT, NV, NR, ND})
-      c[monomial_name(monomial_of(k))] = number(d[k]);
-  } else {
-    for (const auto& column : p.coefficients.report_columns())
-      for (const Monomial& m : column) c[monomial_name(m)] = number(p.coefficients.get(m));
-  }
+  hull.visit([&](const auto& model) { coefficients_json(c, p, model); });
   return c;
 }
 
@@ -470,7 +483,7 @@ void pull_outs_json(ordered_json& j, const Prediction& p) {
 
 ordered_json results_json(const Prediction& p) {
   const HullModel hull = prediction_model(p);
-  const MmgModel* mmg = hull.mmg();
+  const MmgModel* mmg = hull.get_if<MmgModel>();
   ordered_json j;
   j["shipman_results_version"] = 1;
   j["provenance"] = provenance_json(p);

@@ -74,7 +74,7 @@ std::string identifier_hint(const std::string& key) {
 
 void read_coefficients(Reader& r) {
   Section s = section(r.d, r.top, r.root, "coefficients", true);
-  Coefficients& c = r.out.ship.coefficients;
+  Coefficients& c = abkowitz_data(r).coefficients;
   const toml::table* table = s.present() ? r.root["coefficients"].as_table() : nullptr;
   // In file order, so that the problems are too.
   std::vector<std::pair<int, std::string>> keys;
@@ -112,7 +112,7 @@ void read_coefficients(Reader& r) {
   for (const Coef k : {Coef::XUDOT, Coef::YVDOT, Coef::NRDOT})
     if (!r.given.count(monomial_of(k)))
       r.d.add(s.line(), s.key(coefficient_name(k)), "missing; the mass matrix needs it (a positive number)");
-  plausibility_warnings(r.d, s, c, r.given, r.out.ship.rigid_body, r.scale);
+  plausibility_warnings(r.d, s, c, r.given, abkowitz_data(r).rigid_body, r.scale);
 }
 
 }  // namespace shipman::ship_reader

@@ -87,23 +87,6 @@ void read_particulars(Reader& r) {
   s.finish();
 }
 
-void read_propeller(Reader& r) {
-  Section s = section(r.d, r.top, r.root, "propeller", false);
-  Particulars& pp = r.out.ship.particulars;
-  if (auto c = s.number("count", false, "a whole number >= 1")) {
-    if (*c < 1 || *c > 16 || std::floor(*c) != *c)
-      r.d.add(s.key_line("count"), s.key("count"), fmt::format("expected a whole number from 1 to 16, found {}", *c));
-    else
-      pp.propeller_count = static_cast<int>(*c);
-  }
-  pp.propeller_diameter = s.quantity("diameter", Dimension::Length, false);
-  pp.pitch_ratio = s.number("pitch_ratio", false);
-  pp.area_ratio = s.number("area_ratio", false);
-  r.wake = s.number("wake_fraction", false);
-  r.thrust_deduction = s.number("thrust_deduction", false);
-  s.finish();
-}
-
 void read_approach(Reader& r) {
   Section s = section(r.d, r.top, r.root, "approach", true);
   r.out.ship.approach_speed = s.quantity("speed", Dimension::Speed, true).value_or(0);
@@ -129,55 +112,13 @@ void read_steering(Reader& r) {
 void read_model(Reader& r) {
   Section s = section(r.d, r.top, r.root, "model", false);
   ShipData& ship = r.out.ship;
-  r.mmg = s.choice("type", false, {"abkowitz", "mmg"}).value_or("abkowitz") == "mmg";
-  if (r.mmg) {
-    // The MMG model's parameters are its own (docs/mmg.md): the Abkowitz keys mean nothing to it.
-    for (const char* k : {"speed_scaling", "coefficient_scale", "rigid_body", "mass_prime", "xg_prime", "iz_prime"})
-      if (s.node(k, false, ""))
-        r.d.add(s.key_line(k), s.key(k), "only for the Abkowitz model; with type = \"mmg\" the [mmg] tables give the ship");
-    if (const auto initial = s.choice("initial_condition", false, names_of<InitialCondition>()))
-      ship.initial_condition = *parse_name<InitialCondition>(*initial);
-    s.finish();
-    return;
-  }
-  if (const auto scaling = s.choice("speed_scaling", false, names_of<SpeedScaling>()))
-    ship.scaling = *parse_name<SpeedScaling>(*scaling);
-  if (auto sc = s.number("coefficient_scale", false)) {
-    if (!(*sc > 0))
-      r.d.add(s.key_line("coefficient_scale"), s.key("coefficient_scale"), fmt::format("must be positive, found {}", *sc));
-    else r.scale = *sc;
-  }
-  if (const auto rb = s.choice("rigid_body", false, names_of<RigidBodyTerms>()))
-    ship.rigid_body.terms = *parse_name<RigidBodyTerms>(*rb);
-  if (auto m = s.number("mass_prime", false)) ship.rigid_body.mass = *m * r.scale;
-  if (auto xg = s.number("xg_prime", false)) ship.rigid_body.xg = *xg;  // a ratio of lengths: not scaled
-  if (auto iz = s.number("iz_prime", false)) ship.iz_prime = ship.rigid_body.iz = *iz * r.scale;
-  if (ship.scaling == SpeedScaling::TotalSpeed && ship.rigid_body.terms == RigidBodyTerms::Included &&
-      !ship.rigid_body.mass)
-    r.d.warn(s.key_line("speed_scaling"), s.key("speed_scaling"),
-             "the coefficients include the rigid body (model.rigid_body = \"included\") and model.mass_prime is not "
-             "given: the centripetal terms held by YR and NR act with the total speed U instead of u (docs/model.md "
-             "section 3.3); give model.mass_prime (and xg_prime) to make them exact");
+  const std::vector<std::string> types(kHullTypes.begin(), kHullTypes.end());
+  make_hull_data(s.choice("type", false, types).value_or(types.front()), ship.model);
+  std::visit([&](auto& data) { ship_reader::read_model_keys(r, s, data); }, ship.model);
   if (const auto initial = s.choice("initial_condition", false, names_of<InitialCondition>()))
     ship.initial_condition = *parse_name<InitialCondition>(*initial);
   s.finish();
 }
-
-/// `[model] type = "mmg"`: the [mmg] tables instead of the Abkowitz ones.
-void read_mmg(Reader& r) {
-  for (const char* table : {"coefficients", "propulsion", "resistance", "open_water", "power_plant", "rudder", "propeller"}) {
-    r.top.allow(table);
-    if (const toml::node* n = r.root.get(table))
-      r.d.add(line_of(*n), table,
-              fmt::format("[{}] belongs to the Abkowitz model; with [model] type = \"mmg\" the ship is given by "
-                          "[mmg], [mmg.hull], [mmg.propeller] and [mmg.rudder] (docs/ship-file.md section 6)",
-                          table));
-  }
-  ShipData& ship = r.out.ship;
-  ship.mmg = read_mmg_tables(r.d, r.top, r.root, r.rho);
-  ship.particulars.propeller_diameter = ship.mmg->propeller.diameter;  // printed on page 1
-}
-
 
 /// The library's checks of what was read (shipman/model/validate.hpp), placed at the line
 /// of their key; a key whose value could not be read has had its message already.
@@ -190,13 +131,14 @@ void check_with_library(Reader& r) {
   written.ehp_power_unit = r.power_unit;
   const ShipData& ship = r.out.ship;
   std::vector<InputProblem> found = validate(ship, written);
-  if (!ship.propulsion && !ship.mmg) {
+  if (const AbkowitzData* a = ship.model_as<AbkowitzData>(); a && !a->propulsion) {
     // w, t and rho serve the X fit only; they are checked all the same.
     ShipData probe;
-    probe.propulsion = PropulsionData{};
-    probe.propulsion->wake_fraction = r.wake.value_or(0);
-    probe.propulsion->thrust_deduction = r.thrust_deduction.value_or(0);
-    probe.propulsion->water_density = r.rho.value_or(1);
+    AbkowitzData& fit = probe.model.emplace<AbkowitzData>();
+    fit.propulsion = PropulsionData{};
+    fit.propulsion->wake_fraction = r.wake.value_or(0);
+    fit.propulsion->thrust_deduction = r.thrust_deduction.value_or(0);
+    fit.propulsion->water_density = r.rho.value_or(1);
     for (const InputProblem& p : validate(probe, written))
       if (p.key == "propeller.wake_fraction" || p.key == "propeller.thrust_deduction" || p.key == "particulars.water_density")
         found.push_back(p);
@@ -209,6 +151,26 @@ void check_with_library(Reader& r) {
 }
 
 }  // namespace
+
+namespace ship_reader {
+void read_propeller(Reader& r) {
+  Section s = section(r.d, r.top, r.root, "propeller", false);
+  Particulars& pp = r.out.ship.particulars;
+  if (auto c = s.number("count", false, "a whole number >= 1")) {
+    if (*c < 1 || *c > 16 || std::floor(*c) != *c)
+      r.d.add(s.key_line("count"), s.key("count"), fmt::format("expected a whole number from 1 to 16, found {}", *c));
+    else
+      pp.propeller_count = static_cast<int>(*c);
+  }
+  pp.propeller_diameter = s.quantity("diameter", Dimension::Length, false);
+  pp.pitch_ratio = s.number("pitch_ratio", false);
+  pp.area_ratio = s.number("area_ratio", false);
+  r.wake = s.number("wake_fraction", false);
+  r.thrust_deduction = s.number("thrust_deduction", false);
+  s.finish();
+}
+
+}  // namespace ship_reader
 
 InputError with_lines(const InputError& e, const ShipFile& file) {
   std::vector<InputProblem> problems = e.problems();
@@ -238,21 +200,14 @@ ShipFile parse_ship_file(std::string_view text, const std::string& name) {
   read_ship(r);
   read_particulars(r);
   read_model(r);
-  if (!r.mmg) read_propeller(r);  // an MMG ship gives its propeller in [mmg.propeller]
+  std::visit([&](auto& data) { ship_reader::read_model_propeller(r, data); }, r.out.ship.model);
   read_approach(r);
   read_steering(r);
-  if (r.mmg) {
-    read_mmg(r);
-  } else {
-    if (const toml::node* n = r.root.get("mmg"))
-      r.d.add(line_of(*n), "mmg", "the [mmg] tables need [model] type = \"mmg\" (the default is the Abkowitz model)");
-    r.top.allow("mmg");
-    ship_reader::read_coefficients(r);
-    ship_reader::read_propulsion(r);
-    ship_reader::read_rudder(r);
-  }
+  std::visit([&](auto& data) { ship_reader::read_model_tables(r, data); }, r.out.ship.model);
   ship_reader::read_maneuvers(r);
-  r.out.ship.stopping = read_stopping_tables(r.d, r.top, r.root, {&r.out.ship, r.rho, r.wake, r.thrust_deduction});
+  r.out.ship.stopping = read_stopping_tables(
+      r.d, r.top, r.root,
+      {&r.out.ship, std::visit([&](const auto& data) { return ship_reader::stop_from_hull(r, data); }, r.out.ship.model)});
   r.top.finish();
   check_with_library(r);
   d.throw_if_any();

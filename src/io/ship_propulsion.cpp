@@ -126,8 +126,8 @@ void read_thrust_polynomial(Reader& r, Section& s) {
   law.torque_exponent = exponent.value_or(0);
   if (!r.rho && !r.d.key_lines.count("particulars.water_density"))
     r.d.add(0, "particulars.water_density", "missing; the thrust polynomial needs the water density");
-  ship.forms.thrust_polynomial = p;
-  ship.forms.revolutions_law = law;
+  abkowitz_data(r).forms.thrust_polynomial = p;
+  abkowitz_data(r).forms.revolutions_law = law;
 }
 
 /// [propulsion]: which form the X force takes; "" when the section is absent.
@@ -188,7 +188,7 @@ void read_propulsion(Reader& r) {
     if (r.given.count(monomial_of(c)))
       d.add(0, std::string("coefficients.") + std::string(coefficient_name(c)),
             "given, but the X coefficients are fitted from [resistance] and [open_water]; remove one of the two");
-  r.out.ship.propulsion = prop;
+  abkowitz_data(r).propulsion = prop;
 }
 
 /// [rudder] (docs/propulsion-forms.md section 2).
@@ -219,7 +219,7 @@ void read_rudder(Reader& r) {
   needed(ship.particulars.propeller_diameter.has_value(), "propeller.diameter", "the propeller diameter D");
   needed(r.wake.has_value(), "propeller.wake_fraction", "the wake fraction w");
   needed(r.rho.has_value(), "particulars.water_density", "the water density");
-  ship.forms.slipstream = f;
+  abkowitz_data(r).forms.slipstream = f;
   s.finish();
 }
 

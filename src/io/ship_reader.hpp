@@ -31,8 +31,25 @@ struct Reader {
   std::set<Monomial> given; ///< coefficients present in the file
   std::map<Monomial, std::string> written_as;  ///< each coefficient's identifier as written
   std::string speed_unit, power_unit;  ///< of the EHP table
-  bool mmg = false;         ///< `[model] type = "mmg"`
 };
+
+/// The Abkowitz data being read: for the readers of the Abkowitz model's tables only, once
+/// `[model] type` has chosen it.
+inline AbkowitzData& abkowitz_data(Reader& r) { return std::get<AbkowitzData>(r.out.ship.model); }
+
+/// Each hull model's part of the ship file, one overload per HullData alternative in the
+/// model's own file (ship_hull_abkowitz.cpp, ship_hull_mmg.cpp): its keys of [model]
+/// (`s`, before s.finish()), the tables of the file's top level it reads before [approach]
+/// (the Abkowitz [propeller]) and its own tables after [steering].
+void read_model_keys(Reader& r, Section& s, AbkowitzData& data);
+void read_model_propeller(Reader& r, AbkowitzData& data);
+void read_model_tables(Reader& r, AbkowitzData& data);
+void read_model_keys(Reader& r, Section& s, MmgParameters& data);
+void read_model_propeller(Reader& r, MmgParameters& data);
+void read_model_tables(Reader& r, MmgParameters& data);
+
+/// [propeller]: count, diameter, P/D, area ratio, w and t (ship_file.cpp).
+void read_propeller(Reader& r);
 
 /// [coefficients]: the Abkowitz model's non-dimensional coefficients (ship_coefficients.cpp).
 void read_coefficients(Reader& r);

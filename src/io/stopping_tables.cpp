@@ -52,22 +52,16 @@ double duration(Section& s, const char* key, bool required, std::optional<double
 void read_propeller(Problems& d, Section& s, const StoppingContext& ctx, StoppingData& out) {
   StoppingPropeller& p = out.propeller;
   const ShipData& ship = *ctx.ship;
-  if (ship.mmg) {
-    p.diameter = ship.mmg->propeller.diameter;
-    p.wake_fraction = ship.mmg->propeller.wake_fraction;
-    p.thrust_deduction = ship.mmg->propeller.thrust_deduction;
-    p.count = 1;
-  } else {
-    p.diameter = ship.particulars.propeller_diameter.value_or(0);
-    p.wake_fraction = ctx.wake_fraction.value_or(0);
-    p.thrust_deduction = ctx.thrust_deduction.value_or(0);
-    p.count = ship.particulars.propeller_count;
-  }
+  const StopFromHull& hull = ctx.hull;
+  p.diameter = hull.diameter.value_or(0);
+  p.wake_fraction = hull.wake_fraction.value_or(0);
+  p.thrust_deduction = hull.thrust_deduction.value_or(0);
+  p.count = hull.propeller_count;
   const auto form = s.choice("form", false, {"four_quadrant", "thrust_polynomial"}).value_or("four_quadrant");
   if (form == "thrust_polynomial") {
     p.form = StoppingPropellerForm::ThrustPolynomial;
     // Without the ship's thrust polynomial in u and n, validate() refuses the form.
-    const auto& tp = ship.forms.thrust_polynomial;
+    const ThrustPolynomialPropulsion* tp = thrust_polynomial_of(ship);
     if (tp && tp->thrust.kind == PropellerPolynomialKind::SpeedRevolutions) {
       p.polynomial = *tp;
       p.wake_fraction = tp->wake_fraction;
@@ -77,12 +71,10 @@ void read_propeller(Problems& d, Section& s, const StoppingContext& ctx, Stoppin
     s.finish();
     return;
   }
-  if (!ship.mmg && !ctx.wake_fraction) d.add(0, "propeller.wake_fraction", "missing; the crash stop's propeller needs w");
-  if (!ship.mmg && !ctx.thrust_deduction)
-    d.add(0, "propeller.thrust_deduction", "missing; the crash stop's propeller needs t");
+  if (!hull.wake_fraction) d.add(0, "propeller.wake_fraction", "missing; the crash stop's propeller needs w");
+  if (!hull.thrust_deduction) d.add(0, "propeller.thrust_deduction", "missing; the crash stop's propeller needs t");
   // A diameter given but out of range is the hull model's validation's to report.
-  if (!ship.mmg && !ship.particulars.propeller_diameter)
-    d.add(0, "propeller.diameter", "missing; the crash stop's propeller needs its diameter");
+  if (!hull.diameter) d.add(0, "propeller.diameter", "missing; the crash stop's propeller needs its diameter");
   const auto series = s.string("series", false);
   const auto own = s.numbers("ct_a", false);
   if (series && own) {
@@ -129,9 +121,7 @@ void read_propeller(Problems& d, Section& s, const StoppingContext& ctx, Stoppin
   const auto pd_given = s.number("pitch_ratio", false);
   const std::optional<double> pd = pd_given ? pd_given : ship.particulars.pitch_ratio;
   if (!pd) {
-    d.add(s.line(), s.key("pitch_ratio"),
-          ship.mmg ? "missing; expected the propeller's P/D (at 0.7 R), a number"
-                   : "missing; expected the propeller's P/D here or as [propeller] pitch_ratio");
+    d.add(s.line(), s.key("pitch_ratio"), hull.pitch_ratio_missing);
   } else if (auto c = at_pitch_ratio(*found, *pd)) {
     p.coefficients = *c;
     p.series = found->name;
@@ -155,9 +145,9 @@ void read_engine(Problems& d, Section& s, const StoppingContext& ctx, StoppingDa
   const ShipData& ship = *ctx.ship;
   // The default kind follows [power_plant] law: the turbine's constant power, the diesel's constant torque.
   std::optional<std::string> implied;
-  if (ship.propulsion && !ship.propulsion->plant.constant_rpm) {
-    if (ship.propulsion->plant.torque_exponent == -1) implied = "turbine";
-    if (ship.propulsion->plant.torque_exponent == 0) implied = "diesel";
+  if (const PropulsionData* prop = propulsion_of(ship); prop && !prop->plant.constant_rpm) {
+    if (prop->plant.torque_exponent == -1) implied = "turbine";
+    if (prop->plant.torque_exponent == 0) implied = "diesel";
   }
   if (!s.present() && !implied) {
     d.add(s.line(), s.key("type"),
@@ -220,32 +210,15 @@ void read_engine(Problems& d, Section& s, const StoppingContext& ctx, StoppingDa
   s.finish();
 }
 
-/// R(u) from the ship's data: the EHP table, the thrust polynomial's resistance law, or R'_0.
-void set_resistance(Problems& d, const StoppingContext& ctx, StoppingHull& h, double rho) {
-  const ShipData& ship = *ctx.ship;
-  if (ship.mmg) {
-    const double k = 0.5 * rho * ship.particulars.length_between_perpendiculars * ship.mmg->draft * ship.mmg->hull.R0;
-    h.resistance_speeds = {ship.approach_speed};
-    h.resistance = {k * ship.approach_speed * ship.approach_speed};
-  } else if (ship.propulsion && !ship.propulsion->speeds.empty()) {
-    // The table is validated after loading (model/validate.cpp: equal lengths, positive
-    // speeds); here, before that, read only the rows it can hold.
-    const auto& speeds = ship.propulsion->speeds;
-    const auto& power = ship.propulsion->effective_power;
-    for (std::size_t i = 0; i < std::min(speeds.size(), power.size()); ++i) {
-      if (!(speeds[i] > 0)) continue;
-      h.resistance_speeds.push_back(speeds[i]);
-      h.resistance.push_back(power[i] / speeds[i]);
-    }
-  } else if (ship.forms.thrust_polynomial) {
-    for (int i = 1; i <= 24; ++i) {
-      const double u = ship.approach_speed * i / 20.0;
-      h.resistance_speeds.push_back(u);
-      h.resistance.push_back(resistance(*ship.forms.thrust_polynomial, u));
-    }
-  } else {
-    d.add(0, "stopping", "the crash stop needs the resistance: give [resistance] (the EHP table) or a thrust polynomial");
+/// R(u) from the hull model's data (StopFromHull): the EHP table, the thrust polynomial's
+/// resistance law, or R'_0.
+void set_resistance(Problems& d, const StoppingContext& ctx, StoppingHull& h) {
+  if (ctx.hull.resistance_speeds.empty()) {
+    d.add(0, "stopping", ctx.hull.resistance_missing);
+    return;
   }
+  h.resistance_speeds = ctx.hull.resistance_speeds;
+  h.resistance = ctx.hull.resistance;
 }
 
 /// validate(StoppingData), placed at the line of its key: only for values the file gave
@@ -270,7 +243,7 @@ std::optional<StoppingData> read_stopping_tables(Problems& d, Section& top, cons
   const toml::table* table = root.get("stopping")->as_table();
   const ShipData& ship = *ctx.ship;
   StoppingData out;
-  out.water_density = ship.mmg ? ship.mmg->water_density : ctx.water_density.value_or(0);
+  out.water_density = ctx.hull.water_density.value_or(0);
   if (!(out.water_density > 0)) d.add(0, "particulars.water_density", "missing; the crash stop needs the water density");
 
   out.rudder = s.quantity("rudder", Dimension::Angle, false).value_or(0);
@@ -279,9 +252,7 @@ std::optional<StoppingData> read_stopping_tables(Problems& d, Section& top, cons
 
   StoppingHull& h = out.hull;
   const auto& pp = ship.particulars;
-  std::optional<double> mean_draft;
-  if (ship.mmg) mean_draft = ship.mmg->draft;
-  else if (pp.draft_forward && pp.draft_aft) mean_draft = 0.5 * (*pp.draft_forward + *pp.draft_aft);
+  const std::optional<double> mean_draft = ctx.hull.mean_draft;
   const auto draft = s.quantity("draft", Dimension::Length, !mean_draft);
   h.draft = draft.value_or(mean_draft.value_or(0));
   const auto cd = s.number("cross_flow_drag", !(pp.beam && h.draft > 0), "C_D, a number");
@@ -302,10 +273,10 @@ std::optional<StoppingData> read_stopping_tables(Problems& d, Section& top, cons
       h.blend_high = (*blend)[1];
     }
   }
-  const int count = ship.mmg ? 1 : pp.propeller_count;
+  const int count = ctx.hull.propeller_count;
   h.propeller_side_force =
       s.number("propeller_side_force", false).value_or(count == 1 ? kSideForce : 0.0);
-  set_resistance(d, ctx, h, out.water_density);
+  set_resistance(d, ctx, h);
 
   Section propeller = subsection(d, s, table, "propeller");
   if (!propeller.present())

@@ -38,8 +38,7 @@ std::optional<RunResult> HullDynamics::check(const Instant<Vector>& from, const 
     return NondimState{(s.u - model_.approach_speed()) / s.u, s.v / s.u, s.r * L / s.u, rudder};
   };
   // The likely cause in the words of the ship's model: Abkowitz coefficients or MMG parameters.
-  const bool mmg = model_.mmg() != nullptr;
-  auto likely = [&](const char* abkowitz, const char* mmg_parameters) { return std::string(mmg ? mmg_parameters : abkowitz); };
+  const DivergenceHints& hints = model_.visit([](const auto& m) -> const DivergenceHints& { return m.divergence_hints(); });
   DivergenceCause cause;
   std::string when;
   std::string bound;  // what the bound means
@@ -49,35 +48,30 @@ std::optional<RunResult> HullDynamics::check(const Instant<Vector>& from, const 
     cause.what = "the state became non-finite (the motion blew up)";
     when = fmt::format("between t = {} s and {} s (last finite state: {})", readable(t_, 1), readable(t, 1),
                        describe_state(x_, from.rudder));
-    cause.likely = likely("a coefficient of wrong sign or magnitude",
-                          "an MMG parameter of wrong sign or magnitude (mmg.hull derivatives, mmg.propeller K_T)");
+    cause.likely = hints.blown_up;
     where = &x_;
     where_rudder = from.rudder;
     cause.equation = 0;
   } else if (!(x.u > 0)) {
     cause.what = "the forward speed fell to zero or below";
     bound = "the model is expanded about forward motion and means nothing there";
-    cause.likely = likely("X coefficients (resistance, propulsion) or XVR, XRR of wrong sign",
-                          "the resistance R_0, the propeller (K_T, n_P) or X_vr, X_rr of wrong sign (mmg.hull, mmg.propeller)");
+    cause.likely = hints.stalled;
     cause.equation = 'X';
     where = &x_;
     where_rudder = from.rudder;
   } else if (x.u > 2 * model_.approach_speed()) {
     cause.what = "the forward speed grew past twice the approach speed";
-    cause.likely = likely("X coefficients of wrong sign (XU must be negative) or a motion that has blown up",
-                          "a thrust far above the resistance (mmg.propeller K_T, n_P; mmg.hull R_0) or a motion that has blown up");
+    cause.likely = hints.overspeed;
     cause.equation = 'X';
   } else if (std::abs(x.r) * model_.length() > 2 * x.u) {
     cause.what = "the turning radius fell below half the ship length";
     bound = "|r L/u| > 2 is far outside the captive-model tests";
-    cause.likely = likely("the ship is violently unstable or an N coefficient has the wrong sign",
-                          "the ship is violently unstable or an N derivative (mmg.hull N_v, N_r ...) has the wrong sign");
+    cause.likely = hints.tight_turn;
     cause.equation = 'N';
   } else if (std::abs(x.v) > x.u) {
     cause.what = "the drift angle exceeded 45 deg";
     bound = "|v/u| > 1 is far outside the range of the captive-model tests";
-    cause.likely = likely("the ship is strongly unstable or a Y/N coefficient has the wrong sign",
-                          "the ship is strongly unstable or a Y/N derivative (mmg.hull) has the wrong sign");
+    cause.likely = hints.drift;
     cause.equation = 'Y';
   } else {
     return std::nullopt;
@@ -92,13 +86,12 @@ std::optional<RunResult> HullDynamics::check(const Instant<Vector>& from, const 
       cause.at = p.at;
       cause.over_grid = true;
       cause.equation = p.equation;
-    } else if (const AbkowitzModel* a = model_.abkowitz()) {
-      cause.equation = largest_force(a->coefficients(), cause.at);
     } else {
-      cause.equation = p.equation;
+      const char e = model_.visit([&](const auto& m) { return m.driving_force(cause.at); });
+      cause.equation = e ? e : p.equation;
     }
   }
-  if (const AbkowitzModel* a = model_.abkowitz()) cause.terms = dominant_terms(a->coefficients(), cause.equation, cause.at);
+  cause.terms = model_.visit([&](const auto& m) { return m.dominant_terms(cause.equation, cause.at); });
   std::string terms;
   for (const ForceTerm& term : cause.terms)
     terms += fmt::format("{}{} {} = {:.4g}", terms.empty() ? "" : ", ", monomial_name(term.monomial),

@@ -1,9 +1,11 @@
 #include "shipman/model/abkowitz.hpp"
 
+#include "shipman/model/force_terms.hpp"
 #include "shipman/model/straight_course.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <fmt/format.h>
 
 namespace shipman {
 
@@ -13,6 +15,11 @@ AbkowitzModel::MassMatrix mass_matrix_of(const Coefficients& c, const RigidBody&
   // Hydrodynamic derivatives only: the left-hand side gets the rigid body's m', m' x'G, I'z.
   const double m = rigid_body.mass.value_or(0), mx = m * rigid_body.xg.value_or(0);
   return {m - c[XUDOT], m - c[YVDOT], mx - c[YRDOT], mx - c[NVDOT], rigid_body.iz.value_or(0) - c[NRDOT]};
+}
+
+AbkowitzModel make_model(const AbkowitzData& data, const ShipData& ship, const Coefficients& coefficients) {
+  return AbkowitzModel(coefficients, ship.particulars.length_between_perpendiculars, ship.approach_speed, data.scaling,
+                       data.rigid_body, data.forms);
 }
 
 AbkowitzModel::AbkowitzModel(const Coefficients& c, double length, double approach_speed,
@@ -174,6 +181,28 @@ Coefficients AbkowitzModel::linear_derivatives() const {
   // (du' = (u - u0)/u there, both scalings).
   set_linear_derivatives(c, [&](double u, double v, double r, double d) { return total_forces(u, v, r, d); }, u0_, length_);
   return c;
+}
+
+const DivergenceHints& AbkowitzModel::divergence_hints() {
+  static const DivergenceHints hints{
+      "a coefficient of wrong sign or magnitude",
+      "X coefficients (resistance, propulsion) or XVR, XRR of wrong sign",
+      "X coefficients of wrong sign (XU must be negative) or a motion that has blown up",
+      "the ship is violently unstable or an N coefficient has the wrong sign",
+      "the ship is strongly unstable or a Y/N coefficient has the wrong sign",
+  };
+  return hints;
+}
+
+std::string AbkowitzModel::surge_summary() const {
+  if (!forms_.thrust_polynomial) return "";
+  return fmt::format("thrust polynomial at n0 = {:.4g} rev/s", approach_revolutions());
+}
+
+char AbkowitzModel::driving_force(const NondimState& x) const { return largest_force(coefficients(), x); }
+
+std::vector<ForceTerm> AbkowitzModel::dominant_terms(char equation, const NondimState& x) const {
+  return shipman::dominant_terms(coefficients(), equation, x);
 }
 
 }  // namespace shipman

@@ -86,10 +86,11 @@ ForcePlausibility force_plausibility(const HullModel& model, double max_rudder) 
           }
         }
   worst.plausible = std::isfinite(worst.acceleration) && std::abs(worst.acceleration) <= kMaxPlausibleAcceleration;
-  if (const AbkowitzModel* a = model.abkowitz()) {  // the terms to blame; an MMG hull has no monomials
-    worst.equation = largest_force(a->coefficients(), worst.at);
-    worst.terms = dominant_terms(a->coefficients(), worst.equation, worst.at);
-  }
+  // The terms to blame, in the model's own terms (a model without terms names none).
+  model.visit([&](const auto& m) {
+    if (const char e = m.driving_force(worst.at)) worst.equation = e;
+    worst.terms = m.dominant_terms(worst.equation, worst.at);
+  });
   return worst;
 }
 

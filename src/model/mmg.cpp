@@ -4,8 +4,10 @@
 #include "shipman/model/mmg.hpp"
 
 #include <cmath>
+#include <fmt/format.h>
 
 #include "shipman/core/units.hpp"
+#include "shipman/model/ship.hpp"
 #include "shipman/model/straight_course.hpp"
 
 namespace shipman {
@@ -37,6 +39,10 @@ std::optional<double> mmg_self_propulsion_revolutions(const MmgParameters& p, do
   const double n = (-b + std::sqrt(disc)) / (2 * a);
   if (!(n > 0) || !std::isfinite(n)) return std::nullopt;
   return n;
+}
+
+MmgModel make_model(const MmgParameters& data, const ShipData& ship, const Coefficients&) {
+  return MmgModel(data, ship.particulars.length_between_perpendiculars, ship.approach_speed);
 }
 
 MmgModel::MmgModel(const MmgParameters& parameters, double length, double approach_speed)
@@ -171,5 +177,25 @@ MmgSelfPropulsion MmgModel::self_propulsion() const {
   s.surge_force = forces(u0_, 0, 0, 0).X;
   return s;
 }
+
+const DivergenceHints& MmgModel::divergence_hints() {
+  static const DivergenceHints hints{
+      "an MMG parameter of wrong sign or magnitude (mmg.hull derivatives, mmg.propeller K_T)",
+      "the resistance R_0, the propeller (K_T, n_P) or X_vr, X_rr of wrong sign (mmg.hull, mmg.propeller)",
+      "a thrust far above the resistance (mmg.propeller K_T, n_P; mmg.hull R_0) or a motion that has blown up",
+      "the ship is violently unstable or an N derivative (mmg.hull N_v, N_r ...) has the wrong sign",
+      "the ship is strongly unstable or a Y/N derivative (mmg.hull) has the wrong sign",
+  };
+  return hints;
+}
+
+std::string MmgModel::surge_summary() const {
+  return fmt::format("MMG model, self-propulsion n_P = {:.4g} rev/s ({})", revolutions(),
+                     self_propulsion().solved ? "solved for X = 0 at u0" : "given");
+}
+
+// The MMG hull is given by its modules, not by monomial terms: no term to blame.
+char MmgModel::driving_force(const NondimState&) const { return 0; }
+std::vector<ForceTerm> MmgModel::dominant_terms(char, const NondimState&) const { return {}; }
 
 }  // namespace shipman

@@ -109,7 +109,7 @@ std::vector<InputProblem> validate(const StoppingData& s, const ShipData& ship) 
     P.add("stopping.time_limit", fmt::format("expected a positive time, found {:g} s", s.time_limit));
   validate_hull(P, s.hull);
   if (s.propeller.form == StoppingPropellerForm::ThrustPolynomial) {
-    const auto& tp = ship.forms.thrust_polynomial;
+    const ThrustPolynomialPropulsion* tp = thrust_polynomial_of(ship);
     if (!tp || tp->thrust.kind != PropellerPolynomialKind::SpeedRevolutions)
       P.add("stopping.propeller.form",
             "\"thrust_polynomial\" needs [propulsion] form = \"thrust_polynomial\" with a thrust quadratic in u and n");

@@ -35,12 +35,10 @@ namespace {
 
 /// The sections in the page's order, as (id, heading) for the contents.
 std::vector<std::pair<std::string, std::string>> contents(const Prediction& p, const HullModel& hull) {
-  const MmgModel* mmg = hull.mmg();
   std::vector<std::pair<std::string, std::string>> contents;
   contents.emplace_back("ship", "Ship data");
   if (p.xfit) contents.emplace_back("xfit", "X coefficients from resistance and propeller data");
-  if (mmg) contents.emplace_back("self_propulsion", "Self-propulsion point");
-  contents.emplace_back("coefficients", mmg ? "MMG parameters and stability" : "Coefficients and stability");
+  hull.visit([&](const auto& model) { model_contents(contents, model); });
   if (!p.turning_parameters.empty() || !p.turning_circles.empty()) contents.emplace_back("turning", "Turning circles");
   if (!p.zigzags.empty()) contents.emplace_back("zigzag", "Zig-zag maneuvers");
   if (p.spiral || p.reverse_spiral) contents.emplace_back("spiral", "Spiral");
@@ -120,7 +118,7 @@ std::string html_report(const Prediction& p, const std::vector<HtmlPlot>& plots)
   html::head(r, hull);
   r.page.raw(report::render_html(report::ship_data_section(p, report::hull_rows(p, hull))));  // page 1
   html::xfit_section(r);                                                                        // page 2
-  if (const MmgModel* mmg = hull.mmg()) r.page.raw(report::render_html(report::self_propulsion_section(p, *mmg)));
+  hull.visit([&](const auto& model) { html::model_sections(r, model); });
   html::coefficients_section(r, hull);  // page 3
   html::turning_section(r);             // pages 4-6
   html::zigzag_section(r);              // pages 7-8

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "report/html_sections.hpp"
+#include "report/report_sections.hpp"
 #include "shipman/io/mmg_parameter_list.hpp"
 #include "shipman/io/names.hpp"
 
@@ -66,18 +67,35 @@ void coefficient_table(HtmlReport& r) {
               th("value", "×10⁻⁵")},
              rows, "coef",
              p.xfit ? "Non-dimensional coefficients as used (fitted X coefficients in place)"
-             : p.ship.forms.thrust_polynomial
+             : thrust_polynomial_of(p.ship)
                  ? "Non-dimensional coefficients as given (the propeller's thrust and the resistance come from the thrust polynomial)"
                  : "Non-dimensional coefficients as given");
 }
 
 /// The stability roots, the criterion and the neutral rudder angle; for an MMG ship the
 /// linear derivatives the roots are of.
+// Page 3's first part, one overload per model: its input data, in a row the stability
+// table then joins.
+void coefficient_tables(HtmlReport& r, const AbkowitzModel&) { coefficient_table(r); }
+void coefficient_tables(HtmlReport& r, const MmgModel& model) {
+  mmg_parameter_tables(r, model);
+  r.page.begin_row();
+}
+
+// The linear derivatives the roots are of, when they are not the table's: an MMG ship's on the
+// approach course (report.html shows none for an Abkowitz ship; report.txt does with forms).
+void linear_derivative_rows(std::vector<std::vector<std::string>>&, const AbkowitzModel&) {}
+void linear_derivative_rows(std::vector<std::vector<std::string>>& st, const MmgModel& model) {
+  const Coefficients d = model.linear_derivatives();
+  using enum Coef;
+  for (const auto& [name, c] : {std::pair{"YV", YV}, {"YR", YR}, {"YD", YD}, {"NV", NV}, {"NR", NR}, {"ND", ND}})
+    st.push_back({fmt::format("{} of the linear derivatives (½ ρ L² u², rigid body, propeller and rudder included)", name),
+                  num(d[c] * 1e5, 1), "×10⁻⁵"});
+}
+
 void stability_table(HtmlReport& r, const HullModel& hull) {
   const Prediction& p = r.p;
   Page& page = r.page;
-  const MmgModel* mmg = hull.mmg();
-  if (mmg) page.begin_row();
   const Stability& s = p.stability;
   std::vector<std::vector<std::string>> st;
   if (s.complex_roots) {
@@ -90,14 +108,7 @@ void stability_table(HtmlReport& r, const HullModel& hull) {
   st.push_back({"σ₃", sci(s.sigma3), "non-dim."});
   st.push_back({"stability criterion C = YV·NR − NV·YR",
                 fmt::format("{} ({})", sci(s.C), s.C > 0 ? "stable" : "unstable"), "non-dim."});
-  if (mmg) {
-    // The roots are those of the MMG model's linear derivatives on the approach course.
-    const Coefficients d = hull.linear_derivatives();
-    using enum Coef;
-    for (const auto& [name, c] : {std::pair{"YV", YV}, {"YR", YR}, {"YD", YD}, {"NV", NV}, {"NR", NR}, {"ND", ND}})
-      st.push_back({fmt::format("{} of the linear derivatives (½ ρ L² u², rigid body, propeller and rudder included)", name),
-                    num(d[c] * 1e5, 1), "×10⁻⁵"});
-  }
+  hull.visit([&](const auto& model) { linear_derivative_rows(st, model); });
   st.push_back({"slope of the r–δ curve at δ = 0",
                 std::isfinite(s.r_delta_slope) ? num(s.r_delta_slope, 4) : "– (undefined: C = 0)", "(deg/s)/deg"});
   st.push_back({"neutral rudder angle", num(deg(s.neutral_rudder), 2), "deg"});
@@ -115,9 +126,9 @@ void xfit_section(HtmlReport& r) {
   const Prediction& p = r.p;
   const Units& u = r.u;
   Page& page = r.page;
-  if (!p.xfit || !p.ship.propulsion) return;
+  if (!p.xfit || !propulsion_of(p.ship)) return;
   const XFitResult& x = *p.xfit;
-  const PropulsionData& prop = *p.ship.propulsion;
+  const PropulsionData& prop = *propulsion_of(p.ship);
   page.line("<section id=\"xfit\"><h2>X coefficients from resistance and propeller data</h2>");
   page.line("<p>X = T(1 − t) − R = XU·Δu′ + XUU·Δu′² + XUUU·Δu′³ (non-dimensional), Δu′ = (u − u₀)/u. " +
             esc(fmt::format("Approach speed u₀ = {:.2f} kn, wake fraction w = {:.3f}, thrust deduction t = {:.3f}; ",
@@ -149,11 +160,21 @@ void xfit_section(HtmlReport& r) {
 }
 
 void coefficients_section(HtmlReport& r, const HullModel& hull) {
-  if (const MmgModel* mmg = hull.mmg())
-    mmg_parameter_tables(r, *mmg);
-  else
-    coefficient_table(r);
+  hull.visit([&](const auto& model) { coefficient_tables(r, model); });
   stability_table(r, hull);
+}
+
+void model_contents(std::vector<std::pair<std::string, std::string>>& contents, const AbkowitzModel&) {
+  contents.emplace_back("coefficients", "Coefficients and stability");
+}
+void model_contents(std::vector<std::pair<std::string, std::string>>& contents, const MmgModel&) {
+  contents.emplace_back("self_propulsion", "Self-propulsion point");
+  contents.emplace_back("coefficients", "MMG parameters and stability");
+}
+
+void model_sections(HtmlReport&, const AbkowitzModel&) {}
+void model_sections(HtmlReport& r, const MmgModel& model) {
+  r.page.raw(report::render_html(report::self_propulsion_section(r.p, model)));
 }
 
 }  // namespace shipman::html

@@ -42,14 +42,15 @@ Quantity html_only(Quantity q) {
 
 }  // namespace
 
-HullRows abkowitz_rows(const Prediction& p) {
+HullRows hull_rows(const Prediction& p, const AbkowitzModel& model) {
   const ShownUnits u(p);
+  const ThrustPolynomialPropulsion* tp = thrust_polynomial_of(p.ship);
   const auto& pp = p.ship.particulars;
   const QuantityUnit len = u.length();
   std::optional<double> rpm;
   if (p.xfit) rpm = p.xfit->n0 * 60;
-  else if (p.ship.forms.thrust_polynomial) rpm = prediction_model(p).approach_revolutions() * 60;
-  const bool given = p.ship.forms.thrust_polynomial && p.ship.forms.thrust_polynomial->approach_revolutions;
+  else if (tp) rpm = model.approach_revolutions() * 60;
+  const bool given = tp && tp->approach_revolutions;
   HullRows rows;
   rows.particulars = {
       {"LENGTH BETWEEN PERPENDICULARS", "length between perpendiculars L", pp.length_between_perpendiculars, len},
@@ -70,7 +71,7 @@ HullRows abkowitz_rows(const Prediction& p) {
                  p.xfit ? std::optional<double>(p.xfit->n0 * 60) : std::nullopt, {1.0, "", "rpm"}, 1}),
       {"APPROACH SPEED", "approach speed u₀", p.ship.approach_speed, {units::kKnot, "KNOTS", "kn"}},
   };
-  const bool forward = p.ship.scaling == SpeedScaling::ForwardSpeed;
+  const bool forward = model.scaling() == SpeedScaling::ForwardSpeed;
   rows.notes = {
       text_line(fmt::format("  NON-DIMENSIONAL BY: {}",
                             forward ? "FORWARD SPEED U (AS IN 1965)" : "TOTAL SPEED V = SQRT(U**2+V**2)")),
@@ -80,7 +81,7 @@ HullRows abkowitz_rows(const Prediction& p) {
   return rows;
 }
 
-HullRows mmg_rows(const Prediction& p, const MmgModel& mmg) {
+HullRows hull_rows(const Prediction& p, const MmgModel& mmg) {
   const ShownUnits u(p);
   const QuantityUnit len = u.length();
   const MmgParameters& m = mmg.parameters();
@@ -120,8 +121,7 @@ HullRows mmg_rows(const Prediction& p, const MmgModel& mmg) {
 }
 
 HullRows hull_rows(const Prediction& p, const HullModel& hull) {
-  if (const MmgModel* mmg = hull.mmg()) return mmg_rows(p, *mmg);
-  return abkowitz_rows(p);
+  return hull.visit([&](const auto& model) { return hull_rows(p, model); });
 }
 
 std::vector<Quantity> steering_rows(const Prediction& p) {

@@ -18,9 +18,9 @@ struct HullRows {
 };
 
 /// The particulars of an Abkowitz ship as the 1965 page 1 lists them.
-HullRows abkowitz_rows(const Prediction& p);
+HullRows hull_rows(const Prediction& p, const AbkowitzModel& model);
 /// The particulars of an MMG ship (docs/mmg.md): the paper's symbols.
-HullRows mmg_rows(const Prediction& p, const MmgModel& mmg);
+HullRows hull_rows(const Prediction& p, const MmgModel& mmg);
 /// The rows of the ship's hull model: the one place that chooses between the two above.
 HullRows hull_rows(const Prediction& p, const HullModel& hull);
 

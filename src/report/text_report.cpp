@@ -80,8 +80,7 @@ std::string text_report(const Prediction& p) {
   const HullModel hull = prediction_model(p);
   r.section(report::ship_data_section(p, report::hull_rows(p, hull)));  // page 1
   if (p.xfit) text::xfit_page(r);                                        // page 2
-  if (!p.xfit && p.ship.forms.thrust_polynomial) text::thrust_polynomial_page(r);
-  if (const MmgModel* mmg = hull.mmg()) r.section(report::self_propulsion_section(p, *mmg));
+  hull.visit([&](const auto& model) { text::model_pages(r, model); });
   text::coefficients_page(r, hull);  // page 3
   text::turning_parameters_page(r);  // page 4
   text::turning_circle_pages(r);     // pages 5-6

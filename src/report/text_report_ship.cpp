@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fmt/format.h>
 
+#include "report/report_sections.hpp"
 #include "report/text_pages.hpp"
 #include "shipman/core/units.hpp"
 #include "shipman/io/mmg_parameter_list.hpp"
@@ -84,7 +85,7 @@ void abkowitz_coefficient_lines(const Prediction& p, const Printing& pr, Pages& 
   }
   pages.line("");
   pages.line("UNITS                 DIMENSIONAL                NON-DIMENSIONALIZED WITH");
-  const char* ref_speed = p.ship.scaling == SpeedScaling::ForwardSpeed ? "U" : "V";
+  const char* ref_speed = p.ship.model_as<AbkowitzData>()->scaling == SpeedScaling::ForwardSpeed ? "U" : "V";
   const std::string m = pr.imperial ? "LB*SEC**2/FT" : "KG";
   const std::string f = pr.imperial ? "LB" : "N";
   const std::string fl = pr.imperial ? "LB*FT" : "N*M";
@@ -103,8 +104,19 @@ void abkowitz_coefficient_lines(const Prediction& p, const Printing& pr, Pages& 
 
 /// The stability roots and criterion, the linear derivatives they come from when those
 /// are not the table's, the slope of the r-delta curve and the neutral rudder angle.
+/// Whose linear derivatives the roots are when they are not the coefficient table's, one
+/// overload per model (docs/model.md section 7): none for the 1965 form.
+std::string linear_derivative_source(const Prediction& p, const AbkowitzModel& model) {
+  if (p.ship.model_as<AbkowitzData>()->rigid_body.terms != RigidBodyTerms::Separate && !model.forms().any()) return "";
+  return fmt::format("  FROM THE MODEL'S LINEAR DERIVATIVES (RIGID BODY{} INCLUDED):",
+                     model.forms().any() ? ", RUDDER RACE AND PROPULSION" : "");
+}
+std::string linear_derivative_source(const Prediction&, const MmgModel&) {
+  return "  FROM THE MMG MODEL'S LINEAR DERIVATIVES ON THE APPROACH COURSE (1965 IDENTIFIERS, OVER 1/2 RHO L**2 U**2;\n"
+         "  HULL, PROPELLER, RUDDER AND RIGID BODY INCLUDED):";
+}
+
 void stability_lines(const Prediction& p, Pages& pages, const HullModel& hull) {
-  const MmgModel* mmg = hull.mmg();
   const Stability& s = p.stability;
   // An undefined value (results.json: null) prints as UNDEFINED, never inf or nan.
   auto sci = [](double v) { return std::isfinite(v) ? fmt::format("{:.4E}", v) : std::string("UNDEFINED"); };
@@ -121,14 +133,14 @@ void stability_lines(const Prediction& p, Pages& pages, const HullModel& hull) {
   pages.line(fmt::format("STABILITY CRITERION = {}  ({})", sci(s.C), s.C > 0 ? "STABLE" : "UNSTABLE"));
   // Hydrodynamic-only coefficients or the rudder and propulsion forms: the roots are those
   // of the model's linear derivatives, not of the table above (docs/model.md section 7).
-  if (mmg || p.ship.rigid_body.terms == RigidBodyTerms::Separate || p.ship.forms.any()) {
+  if (const std::string source = hull.visit([&](const auto& m) { return linear_derivative_source(p, m); });
+      !source.empty()) {
     const Coefficients d = hull.linear_derivatives();
     using enum Coef;
-    if (mmg)
-      pages.line("  FROM THE MMG MODEL'S LINEAR DERIVATIVES ON THE APPROACH COURSE (1965 IDENTIFIERS, OVER 1/2 RHO L**2 U**2;");
-    pages.line(mmg ? std::string("  HULL, PROPELLER, RUDDER AND RIGID BODY INCLUDED):")
-                   : fmt::format("  FROM THE MODEL'S LINEAR DERIVATIVES (RIGID BODY{} INCLUDED):",
-                                 p.ship.forms.any() ? ", RUDDER RACE AND PROPULSION" : ""));
+    for (std::size_t at = 0, end; at <= source.size(); at = end + 1) {
+      end = std::min(source.find('\n', at), source.size());
+      pages.line(source.substr(at, end - at));
+    }
     pages.line(fmt::format("  YV = {}  YR = {}  YD = {}  NV = {}  NR = {}  ND = {}", e5(d[YV]), e5(d[YR]), e5(d[YD]),
                            e5(d[NV]), e5(d[NR]), e5(d[ND])));
   }
@@ -149,7 +161,7 @@ void xfit_page(TextReport& r) {
   const Printing& pr = r.pr;
   Pages& pages = r.pages;
   const XFitResult& x = *p.xfit;
-  const PropulsionData& prop = *p.ship.propulsion;
+  const PropulsionData& prop = *propulsion_of(p.ship);
   r.begin("CALCULATION OF COEFFICIENTS XU, XUU, AND XUUU");
   pages.line("CALCULATION OF THE NON-DIM. COEFFICIENTS XU, XUU AND XUUU");
   pages.line("ON THE BASIS OF SHIP EHP-DATA AND OPEN-WATER PROPELLER CURVES");
@@ -181,12 +193,11 @@ void xfit_page(TextReport& r) {
                          e5(x.XUU), e5(x.XUUU), e5(x.X0)));
 }
 
-void thrust_polynomial_page(TextReport& r) {
+void thrust_polynomial_page(TextReport& r, const AbkowitzModel& model) {
   const Prediction& p = r.p;
   const Printing& pr = r.pr;
   Pages& pages = r.pages;
-  const ThrustPolynomialPropulsion& tp = *p.ship.forms.thrust_polynomial;
-  const AbkowitzModel model = *prediction_model(p).abkowitz();  // a thrust polynomial: an Abkowitz ship
+  const ThrustPolynomialPropulsion& tp = *model.forms().thrust_polynomial;
   r.begin("PROPULSION: THRUST POLYNOMIAL");
   pages.line("PROPULSION: NET THRUST AS A POLYNOMIAL IN THE SPEED U AND THE REVOLUTIONS N");
   pages.line("");
@@ -194,7 +205,7 @@ void thrust_polynomial_page(TextReport& r) {
   pages.line(fmt::format("APPROACH SPEED U0 = {:.2f} KNOTS   REVOLUTIONS N0 = {:.4f} REV/S ({:.2f} RPM){}",
                          p.ship.approach_speed / units::kKnot, model.approach_revolutions(),
                          model.approach_revolutions() * 60, tp.approach_revolutions ? "" : ", SOLVED FOR T = R AT U0"));
-  const RevolutionsLaw& law = p.ship.forms.revolutions_law;
+  const RevolutionsLaw& law = model.forms().revolutions_law;
   pages.line(law.kind == RevolutionsLawKind::Constant ? std::string("REVOLUTIONS HELD CONSTANT DURING THE MANEUVERS")
              : law.kind == RevolutionsLawKind::ConstantPower
                  ? std::string("REVOLUTIONS AT CONSTANT POWER (Q*N = Q0*N0)")
@@ -210,15 +221,31 @@ void thrust_polynomial_page(TextReport& r) {
   }
 }
 
-void coefficients_page(TextReport& r, const HullModel& hull) {
-  const MmgModel* mmg = hull.mmg();
-  r.begin(mmg ? "MMG PARAMETERS AND STABILITY ROOTS" : "COEFFICIENTS AND STABILITY ROOTS");
-  r.pages.line(mmg ? "MMG PARAMETERS (INPUT DATA) AND STABILITY ROOTS" : "COEFFICIENTS (INPUT DATA) AND STABILITY ROOTS");
+namespace {
+
+// Page 3's first part, one overload per model: its title and its input data.
+void coefficient_lines(TextReport& r, const AbkowitzModel&) {
+  r.begin("COEFFICIENTS AND STABILITY ROOTS");
+  r.pages.line("COEFFICIENTS (INPUT DATA) AND STABILITY ROOTS");
   r.pages.line("");
-  if (mmg)
-    mmg_parameter_lines(r.pages, *mmg);
-  else
-    abkowitz_coefficient_lines(r.p, r.pr, r.pages);
+  abkowitz_coefficient_lines(r.p, r.pr, r.pages);
+}
+void coefficient_lines(TextReport& r, const MmgModel& model) {
+  r.begin("MMG PARAMETERS AND STABILITY ROOTS");
+  r.pages.line("MMG PARAMETERS (INPUT DATA) AND STABILITY ROOTS");
+  r.pages.line("");
+  mmg_parameter_lines(r.pages, model);
+}
+
+}  // namespace
+
+void model_pages(TextReport& r, const AbkowitzModel& model) {
+  if (!r.p.xfit && thrust_polynomial_of(r.p.ship)) thrust_polynomial_page(r, model);
+}
+void model_pages(TextReport& r, const MmgModel& model) { r.section(report::self_propulsion_section(r.p, model)); }
+
+void coefficients_page(TextReport& r, const HullModel& hull) {
+  hull.visit([&](const auto& model) { coefficient_lines(r, model); });
   r.pages.line("");
   stability_lines(r.p, r.pages, hull);
 }

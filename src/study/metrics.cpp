@@ -124,7 +124,7 @@ void stability_metrics(Metrics& m, const Prediction& p) {
   m.add("neutral_rudder_deg", units::deg(p.stability.neutral_rudder));
   if (p.xfit) m.add("n0_rpm", p.xfit->n0 / units::kRpm);
   // An MMG ship: its constant revolutions n_P, given or solved for self-propulsion at U0.
-  else if (p.ship.mmg) m.add("n0_rpm", prediction_model(p).approach_revolutions() / units::kRpm);
+  else if (p.ship.model_as<MmgParameters>()) m.add("n0_rpm", prediction_model(p).approach_revolutions() / units::kRpm);
 }
 
 /// Turns: the table (+a, -a ...) and the turning circles not already in it.

@@ -89,8 +89,8 @@ TEST(CrashStopProperties, TurbineStopHeadReachConvergesAsTheStepHalves) {
 TEST(CrashStopProperties, SideForceOfEitherSignGivesMirroredStops) {
   auto symmetric = [](double side) {
     return [side](ShipData& s) {
-      s.coefficients[Coef::Y0] = 0;
-      s.coefficients[Coef::N0] = 0;
+      s.model_as<AbkowitzData>()->coefficients[Coef::Y0] = 0;
+      s.model_as<AbkowitzData>()->coefficients[Coef::N0] = 0;
       s.stopping->hull.propeller_side_force = side;
     };
   };
@@ -275,7 +275,7 @@ TEST(CrashStopProperties, MarinerFourQuadrantApproachAndItsOpenWaterTable) {
   const double u0 = model.approach_speed(), n0 = model.approach().revolutions;
   const double j = (1 - p.wake_fraction) * u0 / (n0 * p.diameter);
   const FourQuadrantPropeller prop(p.coefficients, p.diameter);
-  const auto& ow = m.file.ship.propulsion->open_water;
+  const auto& ow = m.file.ship.model_as<AbkowitzData>()->propulsion->open_water;
   double kt_table = NAN;
   for (std::size_t i = 0; i + 1 < ow.J.size(); ++i)
     if (j >= ow.J[i] && j <= ow.J[i + 1]) kt_table = ow.KT[i] + (ow.KT[i + 1] - ow.KT[i]) * (j - ow.J[i]) / (ow.J[i + 1] - ow.J[i]);

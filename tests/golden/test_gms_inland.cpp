@@ -108,22 +108,22 @@ double tactical_diameter_35(const Prediction& p) { return *turn(p, 35.0).tactica
 TEST(GoldenGmsInland, ShipFileLoadsInTheMonomialGrammar) {
   const ShipFile f = load_ship_file(gms_path());
   EXPECT_TRUE(f.warnings.empty()) << f.warnings.front();
-  EXPECT_EQ(f.ship.rigid_body.terms, RigidBodyTerms::Separate);
-  EXPECT_EQ(f.ship.scaling, SpeedScaling::TotalSpeed);
-  EXPECT_FALSE(f.ship.propulsion);  // X coefficients given directly, no fit
+  EXPECT_EQ(f.ship.model_as<AbkowitzData>()->rigid_body.terms, RigidBodyTerms::Separate);
+  EXPECT_EQ(f.ship.model_as<AbkowitzData>()->scaling, SpeedScaling::TotalSpeed);
+  EXPECT_FALSE(f.ship.model_as<AbkowitzData>()->propulsion);  // X coefficients given directly, no fit
   // m', x'G and I'z are the source's m, x_G, r_zz in the prime system (coefficient_scale 1e-5).
   const gms_reference::Ship s = gms_reference::bundled_ship();
   const double h3 = 0.5 * s.water_density * std::pow(s.length, 3);
-  EXPECT_NEAR(*f.ship.rigid_body.mass, s.mass / h3, 1e-8 * s.mass / h3);
-  EXPECT_NEAR(*f.ship.rigid_body.xg, s.xg / s.length, 1e-8 * s.xg / s.length);
+  EXPECT_NEAR(*f.ship.model_as<AbkowitzData>()->rigid_body.mass, s.mass / h3, 1e-8 * s.mass / h3);
+  EXPECT_NEAR(*f.ship.model_as<AbkowitzData>()->rigid_body.xg, s.xg / s.length, 1e-8 * s.xg / s.length);
   const double iz = s.mass * s.radius_of_gyration * s.radius_of_gyration / (h3 * s.length * s.length);
-  EXPECT_NEAR(*f.ship.rigid_body.iz, iz, 1e-7 * iz);
+  EXPECT_NEAR(*f.ship.model_as<AbkowitzData>()->rigid_body.iz, iz, 1e-7 * iz);
   // Every coefficient of the bundled table is in the file, with its value.
   const auto table = shipman::test::reference_table("gms_inland_coefficients.csv");
   for (const auto& row : table) {
     const ParsedIdentifier id = parse_identifier(row.at("monomial"));
     ASSERT_TRUE(id.monomial) << row.at("monomial") << ": " << id.problem;
-    EXPECT_NEAR(f.ship.coefficients.get(*id.monomial), shipman::test::num(row, "value_1e5") * 1e-5, 1e-15)
+    EXPECT_NEAR(f.ship.model_as<AbkowitzData>()->coefficients.get(*id.monomial), shipman::test::num(row, "value_1e5") * 1e-5, 1e-15)
         << row.at("name");
   }
 }
@@ -188,8 +188,8 @@ TEST(GoldenGmsInland, ClaimDroppingTheDuDelta3TermsShortensTheTacticalDiameter) 
   ShipData ship = load_ship_file(gms_path()).ship;
   for (const char* id : {"YUDDD", "NUDDD"}) {
     const Monomial m = *parse_identifier(id).monomial;
-    ASSERT_TRUE(ship.coefficients.has(m)) << id;
-    ship.coefficients.erase(m);
+    ASSERT_TRUE(ship.model_as<AbkowitzData>()->coefficients.has(m)) << id;
+    ship.model_as<AbkowitzData>()->coefficients.erase(m);
   }
   const double with = tactical_diameter_35(gms_prediction());
   const double without = tactical_diameter_35(predict_ship(ship, false));
@@ -207,8 +207,9 @@ namespace {
 /// NRDOT = I'z - N'rdot, YR = Yr - m', NR = Nr - m'x'G, XVR = Xvr + m', XRR = Xrr + m'x'G.
 ShipData folded(const ShipData& separate, bool keep_mass) {
   ShipData s = separate;
-  const double m = *separate.rigid_body.mass, xg = *separate.rigid_body.xg, iz = *separate.rigid_body.iz;
-  Coefficients& c = s.coefficients;
+  const RigidBody& rb = separate.model_as<AbkowitzData>()->rigid_body;
+  const double m = *rb.mass, xg = *rb.xg, iz = *rb.iz;
+  Coefficients& c = s.model_as<AbkowitzData>()->coefficients;
   c[Coef::XUDOT] = m - c[Coef::XUDOT];
   c[Coef::YVDOT] = m - c[Coef::YVDOT];
   c[Coef::YRDOT] = m * xg - c[Coef::YRDOT];
@@ -218,8 +219,8 @@ ShipData folded(const ShipData& separate, bool keep_mass) {
   c[Coef::NR] -= m * xg;
   c[Coef::XVR] += m;
   c[Coef::XRR] += m * xg;
-  s.rigid_body.terms = RigidBodyTerms::Included;
-  if (!keep_mass) s.rigid_body.mass = s.rigid_body.xg = s.rigid_body.iz = s.iz_prime = std::nullopt;
+  s.model_as<AbkowitzData>()->rigid_body.terms = RigidBodyTerms::Included;
+  if (!keep_mass) s.model_as<AbkowitzData>()->rigid_body.mass = s.model_as<AbkowitzData>()->rigid_body.xg = s.model_as<AbkowitzData>()->rigid_body.iz = s.iz_prime = std::nullopt;
   return s;
 }
 
@@ -284,7 +285,7 @@ TEST(GoldenGmsInland, ClaimFoldedRigidBodyInAShipFile) {
                          Coef::XVR, Coef::XRR}) {
       std::ostringstream line;
       line.precision(17);
-      line << coefficient_name(k) << " = " << inexact.coefficients[k] / 1e-5;
+      line << coefficient_name(k) << " = " << inexact.model_as<AbkowitzData>()->coefficients[k] / 1e-5;
       replace_line(std::string(coefficient_name(k)) + " ", line.str());
     }
     return text;
@@ -296,8 +297,8 @@ TEST(GoldenGmsInland, ClaimFoldedRigidBodyInAShipFile) {
   };
   const ShipFile without = parse_ship_file(folded_text(false), "gms-included.toml");
   EXPECT_TRUE(mentions_mass_prime(without));
-  EXPECT_EQ(without.ship.rigid_body.terms, RigidBodyTerms::Included);
-  EXPECT_FALSE(without.ship.rigid_body.mass);
+  EXPECT_EQ(without.ship.model_as<AbkowitzData>()->rigid_body.terms, RigidBodyTerms::Included);
+  EXPECT_FALSE(without.ship.model_as<AbkowitzData>()->rigid_body.mass);
   const ShipFile with = parse_ship_file(folded_text(true), "gms-included-mass.toml");
   EXPECT_FALSE(mentions_mass_prime(with)) << with.warnings.front();
 
@@ -323,9 +324,9 @@ TEST(GoldenGmsInland, ClaimLetterOrderDoesNotMatter) {
   }
   const ShipFile reordered = parse_ship_file(text, "gms-inland-reordered.toml");
   const ShipData original = load_ship_file(gms_path()).ship;
-  ASSERT_EQ(reordered.ship.coefficients.size(), original.coefficients.size());
-  for (const Term& t : original.coefficients.terms())
-    EXPECT_EQ(reordered.ship.coefficients.get(t.monomial), t.value) << monomial_name(t.monomial);
+  ASSERT_EQ(reordered.ship.model_as<AbkowitzData>()->coefficients.size(), original.model_as<AbkowitzData>()->coefficients.size());
+  for (const Term& t : original.model_as<AbkowitzData>()->coefficients.terms())
+    EXPECT_EQ(reordered.ship.model_as<AbkowitzData>()->coefficients.get(t.monomial), t.value) << monomial_name(t.monomial);
 
   const Prediction p = predict_ship(reordered.ship);
   const Prediction& q = gms_prediction();

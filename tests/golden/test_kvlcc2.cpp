@@ -165,8 +165,8 @@ Measures paper_measures(const Prediction& p, const std::string& side) {
 
 TEST(GoldenKvlcc2, SelfPropulsionRevolutionsEqualTheReference) {
   const HullModel model = prediction_model(simman_rate_run());
-  ASSERT_NE(model.mmg(), nullptr);
-  const MmgSelfPropulsion s = model.mmg()->self_propulsion();
+  ASSERT_NE(model.get_if<MmgModel>(), nullptr);
+  const MmgSelfPropulsion s = model.get_if<MmgModel>()->self_propulsion();
   EXPECT_TRUE(s.solved);
   EXPECT_LT(std::abs(s.surge_force), 1e-9 * s.resistance);
   double worst = 0;
@@ -180,7 +180,7 @@ TEST(GoldenKvlcc2, SelfPropulsionRevolutionsEqualTheReference) {
 // the ship file 1000: the forces are compared at the reference's rho (the accelerations
 // and n_P do not depend on it).
 TEST(GoldenKvlcc2, ForcesFlowAndAccelerationsEqualTheReferenceAtSixStates) {
-  MmgParameters parameters = *kvlcc2_file().ship.mmg;
+  MmgParameters parameters = *kvlcc2_file().ship.model_as<MmgParameters>();
   parameters.water_density = 1025.0;
   const ShipData& ship = kvlcc2_file().ship;
   const MmgModel model(parameters, ship.particulars.length_between_perpendiculars, ship.approach_speed);
@@ -290,7 +290,7 @@ TEST(GoldenKvlcc2, FullScaleShipAgreesWithTheReference) {
   ship.particulars.length_between_perpendiculars = L;
   ship.particulars.beam = full("B");
   ship.particulars.draft_forward = ship.particulars.draft_aft = full("d");
-  MmgParameters& m = *ship.mmg;
+  MmgParameters& m = *ship.model_as<MmgParameters>();
   m.draft = full("d");
   m.displacement_volume = full("nabla");
   m.xg = full("x_G");
@@ -401,7 +401,7 @@ TEST(GoldenKvlcc2, AgreesWithThePapersSimulationsWithinTheUnknownResistance) {
 // lower n_P, a slower race past the rudder, a wider turn: toward the paper's turns.
 TEST(GoldenKvlcc2, PaperToleranceCoversTheUnknownResistance) {
   ShipData lower = at_rate(kPaperRateDegS);
-  lower.mmg->hull.R0 = 0.018;
+  lower.model_as<MmgParameters>()->hull.R0 = 0.018;
   const Prediction p_lower = run(lower);
   const Prediction& nominal = paper_rate_run();
   std::cout << "KVLCC2 at R'_0 = 0.018 (n_P " << prediction_model(p_lower).approach_revolutions() << " rev/s against "
@@ -438,7 +438,7 @@ TEST(GoldenKvlcc2, TolerancesCatchSignErrors) {
   const Measures n_stbd = paper_measures(nominal, "starboard"), n_port = paper_measures(nominal, "port");
   for (const Error& e : errors) {
     ShipData ship = at_rate(kPaperRateDegS);
-    e.make(*ship.mmg);
+    e.make(*ship.model_as<MmgParameters>());
     const Prediction p = run(ship);
     const double misfit = paper_misfit(p, false);
     const Measures stbd = paper_measures(p, "starboard"), port = paper_measures(p, "port");

@@ -84,7 +84,7 @@ TEST(GoldenShipFile, BundledHy5MarinerCarriesTheReferenceSet) {
     const std::string name = row.at("name");
     const auto coef = coefficient_from_name(name);
     ASSERT_TRUE(coef) << "mariner_hy5.csv names an unknown coefficient " << name;
-    EXPECT_NEAR(f.ship.coefficients[*coef], num(row, "value_1e5") * 1e-5, 1e-12) << "mariner_hy5.csv " << name;
+    EXPECT_NEAR(f.ship.model_as<AbkowitzData>()->coefficients[*coef], num(row, "value_1e5") * 1e-5, 1e-12) << "mariner_hy5.csv " << name;
     ++compared;
   }
   EXPECT_EQ(compared, 45u);
@@ -96,8 +96,8 @@ TEST(GoldenShipFile, BundledHy5MarinerCarriesTheReferenceSet) {
   EXPECT_NEAR(units::deg(f.ship.steering.rate), num(ship.at("rudder_rate"), "value"), 1e-9);
   EXPECT_NEAR(*f.ship.iz_prime, num(ship.at("iz_prime"), "value") * 1e-5, 1e-12);
   EXPECT_EQ(f.ship.steering.model, SteeringModel::Servo);
-  EXPECT_EQ(f.ship.scaling, SpeedScaling::TotalSpeed);
-  EXPECT_FALSE(f.ship.propulsion) << "mariner_hy5_ship.csv: given X coefficients, no propeller fit";
+  EXPECT_EQ(f.ship.model_as<AbkowitzData>()->scaling, SpeedScaling::TotalSpeed);
+  EXPECT_FALSE(f.ship.model_as<AbkowitzData>()->propulsion) << "mariner_hy5_ship.csv: given X coefficients, no propeller fit";
 }
 
 TEST(GoldenShipFile, BundledMarinerCarriesTheReportsInputData) {
@@ -105,7 +105,7 @@ TEST(GoldenShipFile, BundledMarinerCarriesTheReportsInputData) {
   for (const auto& row : reference_table("mariner_coefficients.csv")) {
     const std::string name = row.at("name");
     if (name == "XU" || name == "XUU" || name == "XUUU" || name == "X0") continue;  // fitted
-    EXPECT_NEAR(f.ship.coefficients[*coefficient_from_name(name)], num(row, "value_1e5") * 1e-5, 1e-12)
+    EXPECT_NEAR(f.ship.model_as<AbkowitzData>()->coefficients[*coefficient_from_name(name)], num(row, "value_1e5") * 1e-5, 1e-12)
         << "mariner_coefficients.csv " << name;
   }
   std::map<std::string, double> ship;
@@ -117,20 +117,20 @@ TEST(GoldenShipFile, BundledMarinerCarriesTheReportsInputData) {
   EXPECT_NEAR(f.ship.approach_speed / units::kKnot, ship.at("approach_speed"), 1e-9);
   EXPECT_NEAR(units::deg(f.ship.steering.rate), ship.at("rudder_rate"), 1e-9);
   EXPECT_NEAR(f.ship.steering.time_lag, ship.at("rudder_time_lag"), 1e-9);
-  EXPECT_NEAR(f.ship.propulsion->wake_fraction, ship.at("wake_fraction"), 1e-12);
-  EXPECT_NEAR(f.ship.propulsion->thrust_deduction, ship.at("thrust_deduction"), 1e-12);
-  EXPECT_EQ(f.ship.propulsion->plant.torque_exponent, ship.at("power_plant_type"));
+  EXPECT_NEAR(f.ship.model_as<AbkowitzData>()->propulsion->wake_fraction, ship.at("wake_fraction"), 1e-12);
+  EXPECT_NEAR(f.ship.model_as<AbkowitzData>()->propulsion->thrust_deduction, ship.at("thrust_deduction"), 1e-12);
+  EXPECT_EQ(f.ship.model_as<AbkowitzData>()->propulsion->plant.torque_exponent, ship.at("power_plant_type"));
   const auto ehp = reference_table("mariner_ehp.csv");
-  ASSERT_EQ(f.ship.propulsion->speeds.size(), ehp.size());
+  ASSERT_EQ(f.ship.model_as<AbkowitzData>()->propulsion->speeds.size(), ehp.size());
   for (std::size_t i = 0; i < ehp.size(); ++i) {
-    EXPECT_NEAR(f.ship.propulsion->speeds[i] / units::kKnot, num(ehp[i], "speed_kn"), 1e-9);
-    EXPECT_NEAR(f.ship.propulsion->effective_power[i] / units::kHorsepower, num(ehp[i], "ehp_hp"), 1e-9);
+    EXPECT_NEAR(f.ship.model_as<AbkowitzData>()->propulsion->speeds[i] / units::kKnot, num(ehp[i], "speed_kn"), 1e-9);
+    EXPECT_NEAR(f.ship.model_as<AbkowitzData>()->propulsion->effective_power[i] / units::kHorsepower, num(ehp[i], "ehp_hp"), 1e-9);
   }
   const auto ow = reference_table("mariner_open_water.csv");
-  ASSERT_EQ(f.ship.propulsion->open_water.J.size(), ow.size());
+  ASSERT_EQ(f.ship.model_as<AbkowitzData>()->propulsion->open_water.J.size(), ow.size());
   for (std::size_t i = 0; i < ow.size(); ++i) {
-    EXPECT_EQ(f.ship.propulsion->open_water.J[i], num(ow[i], "J"));
-    EXPECT_EQ(f.ship.propulsion->open_water.KT[i], num(ow[i], "KT"));
-    EXPECT_EQ(f.ship.propulsion->open_water.KQ[i], num(ow[i], "KQ"));
+    EXPECT_EQ(f.ship.model_as<AbkowitzData>()->propulsion->open_water.J[i], num(ow[i], "J"));
+    EXPECT_EQ(f.ship.model_as<AbkowitzData>()->propulsion->open_water.KT[i], num(ow[i], "KT"));
+    EXPECT_EQ(f.ship.model_as<AbkowitzData>()->propulsion->open_water.KQ[i], num(ow[i], "KQ"));
   }
 }

@@ -22,7 +22,7 @@ namespace {
 
 XFitResult mariner_fit(Interpolation m = Interpolation::QuarticInJ2) {
   const ShipFile f = load_ship_file(mariner_path());
-  return fit_x_coefficients(*f.ship.propulsion, f.ship.particulars.length_between_perpendiculars,
+  return fit_x_coefficients(*f.ship.model_as<AbkowitzData>()->propulsion, f.ship.particulars.length_between_perpendiculars,
                             f.ship.approach_speed, *f.ship.particulars.propeller_diameter, m);
 }
 

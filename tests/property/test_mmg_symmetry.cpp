@@ -23,8 +23,8 @@ ShipData kvlcc2() { return load_ship_file(std::string(SHIPMAN_SOURCE_DIR) + "/da
 /// KVLCC2 with one C_2 and one gamma_R for both signs: the side-blind model.
 ShipData symmetric_kvlcc2() {
   ShipData s = kvlcc2();
-  s.mmg->propeller.wake_c2_minus = s.mmg->propeller.wake_c2_plus;
-  s.mmg->rudder.straightening_minus = s.mmg->rudder.straightening_plus;
+  s.model_as<MmgParameters>()->propeller.wake_c2_minus = s.model_as<MmgParameters>()->propeller.wake_c2_plus;
+  s.model_as<MmgParameters>()->rudder.straightening_minus = s.model_as<MmgParameters>()->rudder.straightening_plus;
   return s;
 }
 

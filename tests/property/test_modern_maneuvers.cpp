@@ -30,10 +30,10 @@ ShipData table4_variant(const std::string& name) {
   for (const auto& row : test::reference_table("stability_variants.csv")) {
     if (row.at("variant") != name) continue;
     ShipData ship = mariner();
-    ship.coefficients[Coef::YV] = test::num(row, "YV_1e5") * 1e-5;
-    ship.coefficients[Coef::NV] = test::num(row, "NV_1e5") * 1e-5;
-    ship.coefficients[Coef::YR] = test::num(row, "YR_minus_m_1e5") * 1e-5;
-    ship.coefficients[Coef::NR] = test::num(row, "NR_minus_mxG_1e5") * 1e-5;
+    ship.model_as<AbkowitzData>()->coefficients[Coef::YV] = test::num(row, "YV_1e5") * 1e-5;
+    ship.model_as<AbkowitzData>()->coefficients[Coef::NV] = test::num(row, "NV_1e5") * 1e-5;
+    ship.model_as<AbkowitzData>()->coefficients[Coef::YR] = test::num(row, "YR_minus_m_1e5") * 1e-5;
+    ship.model_as<AbkowitzData>()->coefficients[Coef::NR] = test::num(row, "NR_minus_mxG_1e5") * 1e-5;
     return ship;
   }
   throw std::runtime_error("no variant " + name + " in stability_variants.csv");
@@ -155,9 +155,9 @@ TEST(StraightStart, IsAnEquilibriumForAnyAsymmetry) {
     for (const double n0 : {-20e-5, -4e-5, 0.0, 4e-5, 20e-5})
       for (const double nd_scale : {0.5, 1.0, 2.0}) {
         ShipData ship = mariner();
-        ship.coefficients[Coef::Y0] = y0;
-        ship.coefficients[Coef::N0] = n0;
-        ship.coefficients[Coef::ND] *= nd_scale;
+        ship.model_as<AbkowitzData>()->coefficients[Coef::Y0] = y0;
+        ship.model_as<AbkowitzData>()->coefficients[Coef::N0] = n0;
+        ship.model_as<AbkowitzData>()->coefficients[Coef::ND] *= nd_scale;
         const Prediction p = predict(ship, {}, PredictionOptions{});
         ASSERT_EQ(p.initial_condition, InitialCondition::StraightEquilibrium);
         const HullModel model = prediction_model(p);
@@ -172,7 +172,7 @@ TEST(StraightStart, IsAnEquilibriumForAnyAsymmetry) {
         PredictionOptions neutral;
         neutral.initial_condition = InitialCondition::NeutralRudder;
         const Prediction q = predict(ship, {}, neutral);
-        const double y_left = ship.coefficients[Coef::Y0] + ship.coefficients[Coef::YD] * q.initial_rudder;
+        const double y_left = ship.model_as<AbkowitzData>()->coefficients[Coef::Y0] + ship.model_as<AbkowitzData>()->coefficients[Coef::YD] * q.initial_rudder;
         if (std::abs(y_left) > 1e-6) {
           EXPECT_GT(std::abs(model.accelerations(x.u, 0, 0, q.initial_rudder)[1]), 1e-6) << at;
         }
@@ -187,8 +187,8 @@ TEST(StraightStart, PullOutsSettleToZeroYawRateForAnyAsymmetry) {
   for (const double y0 : {-40e-5, 40e-5})
     for (const double n0 : {-20e-5, 20e-5}) {
       ShipData ship = mariner();
-      ship.coefficients[Coef::Y0] = y0;
-      ship.coefficients[Coef::N0] = n0;
+      ship.model_as<AbkowitzData>()->coefficients[Coef::Y0] = y0;
+      ship.model_as<AbkowitzData>()->coefficients[Coef::N0] = n0;
       const Prediction p = predict(ship, pull_outs(20), PredictionOptions{});
       ASSERT_EQ(p.pull_outs.size(), 2u);
       for (const auto& r : p.pull_outs) {
@@ -207,7 +207,7 @@ TEST(StraightStart, ShipWithoutEquilibriumFallsBackToTheNeutralStartWithAWarning
                        Coef::YD, Coef::YDDD, Coef::YDVV, Coef::YDRR, Coef::YDU, Coef::YDUU, Coef::YVRD, Coef::NV,
                        Coef::NVVV, Coef::NVRR, Coef::NVDD, Coef::NVU, Coef::NVUU, Coef::NRVV, Coef::NRDD, Coef::ND,
                        Coef::NDDD, Coef::NDVV, Coef::NDRR, Coef::NDU, Coef::NDUU, Coef::NVRD})
-    ship.coefficients[c] = 0;
+    ship.model_as<AbkowitzData>()->coefficients[c] = 0;
   const Prediction p = predict(ship, {}, PredictionOptions{});
   EXPECT_EQ(p.initial_condition, InitialCondition::NeutralRudder);
   EXPECT_TRUE(std::any_of(p.warnings.begin(), p.warnings.end(), [](const std::string& w) {
@@ -297,7 +297,7 @@ TEST(ReverseSpiral, UnstableHullTracesTheSCurveThroughTheLoop) {
 TEST(Hy5, RunsInTheTotalSpeedConventionWithServoAndEquilibriumStart) {
   const ShipFile file = load_ship_file(hy5_path());
   const ShipData& ship = file.ship;
-  EXPECT_EQ(ship.scaling, SpeedScaling::TotalSpeed);
+  EXPECT_EQ(ship.model_as<AbkowitzData>()->scaling, SpeedScaling::TotalSpeed);
   EXPECT_EQ(ship.steering.model, SteeringModel::Servo);
   EXPECT_EQ(ship.initial_condition, InitialCondition::StraightEquilibrium);
   PredictionSpec spec = file.maneuvers;
@@ -316,7 +316,7 @@ TEST(Hy5, RunsInTheTotalSpeedConventionWithServoAndEquilibriumStart) {
   // The same coefficients read in the forward-speed convention give another prediction:
   // the convention is used, not ignored.
   ShipData u_convention = ship;
-  u_convention.scaling = SpeedScaling::ForwardSpeed;
+  u_convention.model_as<AbkowitzData>()->scaling = SpeedScaling::ForwardSpeed;
   const Prediction q = predict(u_convention, spec, PredictionOptions{});
   EXPECT_GT(std::abs(*q.turning_parameters[0].parameters.tactical_diameter -
                      *p.turning_parameters[0].parameters.tactical_diameter), 1.0);

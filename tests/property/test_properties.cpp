@@ -20,8 +20,8 @@ ShipData mariner() { return load_ship_file(test::mariner_path()).ship; }
 
 ShipData symmetric_mariner() {
   ShipData s = mariner();
-  s.coefficients[Coef::Y0] = 0;
-  s.coefficients[Coef::N0] = 0;
+  s.model_as<AbkowitzData>()->coefficients[Coef::Y0] = 0;
+  s.model_as<AbkowitzData>()->coefficients[Coef::N0] = 0;
   return s;
 }
 
@@ -106,8 +106,8 @@ TEST(Properties, StartHeadingRotatesTheTrackAndChangesNothingElse) {
 
 TEST(Properties, StraightRunningStaysStraight) {
   ShipData ship = symmetric_mariner();
-  ship.propulsion.reset();
-  ship.coefficients[Coef::XU] = -120e-5;  // no X0: the approach is an equilibrium
+  ship.model_as<AbkowitzData>()->propulsion.reset();
+  ship.model_as<AbkowitzData>()->coefficients[Coef::XU] = -120e-5;  // no X0: the approach is an equilibrium
   for (auto kind : {IntegratorKind::Classic, IntegratorKind::Adaptive}) {
     PredictionOptions o;
     o.integrator.kind = kind;
@@ -137,9 +137,9 @@ TEST(Properties, PathIsNearlyIndependentOfThePlantWhenYduAndNduAreZero) {
   ShipData turbine = mariner();
   ShipData diesel = mariner();
   ShipData constant = mariner();
-  diesel.propulsion->plant.torque_exponent = 0;
-  constant.propulsion->plant.constant_rpm = true;
-  constant.propulsion->max_extrapolation = 0.1;  // constant rpm at 7 kn needs J = 0.39
+  diesel.model_as<AbkowitzData>()->propulsion->plant.torque_exponent = 0;
+  constant.model_as<AbkowitzData>()->propulsion->plant.constant_rpm = true;
+  constant.model_as<AbkowitzData>()->propulsion->max_extrapolation = 0.1;  // constant rpm at 7 kn needs J = 0.39
   const double L = turbine.particulars.length_between_perpendiculars;
   const auto base = predict(turbine, turns({35}), PredictionOptions{}).turning_parameters[0].parameters;
   for (const ShipData* other : {&diesel, &constant}) {
@@ -219,10 +219,10 @@ TEST(Spiral, StableShipHasNoLoopAndUnstableHullShowsOne) {
   for (const auto& row : test::reference_table("stability_variants.csv")) {
     if (row.at("variant").find("unstable") == std::string::npos) continue;
     ShipData ship = mariner();
-    ship.coefficients[Coef::YV] = test::num(row, "YV_1e5") * 1e-5;
-    ship.coefficients[Coef::NV] = test::num(row, "NV_1e5") * 1e-5;
-    ship.coefficients[Coef::YR] = test::num(row, "YR_minus_m_1e5") * 1e-5;
-    ship.coefficients[Coef::NR] = test::num(row, "NR_minus_mxG_1e5") * 1e-5;
+    ship.model_as<AbkowitzData>()->coefficients[Coef::YV] = test::num(row, "YV_1e5") * 1e-5;
+    ship.model_as<AbkowitzData>()->coefficients[Coef::NV] = test::num(row, "NV_1e5") * 1e-5;
+    ship.model_as<AbkowitzData>()->coefficients[Coef::YR] = test::num(row, "YR_minus_m_1e5") * 1e-5;
+    ship.model_as<AbkowitzData>()->coefficients[Coef::NR] = test::num(row, "NR_minus_mxG_1e5") * 1e-5;
     EXPECT_GT(loop_width(ship), 0.2) << "stability_variants.csv " << row.at("variant");
   }
 }

@@ -86,12 +86,12 @@ name = "slower"
 set = { approach.speed = "1.0 m/s" }
 )");
   ASSERT_EQ(s.cases.size(), 5u);
-  ASSERT_TRUE(s.cases[0].ship.mmg);
-  EXPECT_DOUBLE_EQ(s.cases[0].ship.mmg->hull.N_r, -0.049);
-  EXPECT_DOUBLE_EQ(s.cases[1].ship.mmg->hull.N_r, -0.06);
-  EXPECT_DOUBLE_EQ(s.cases[2].ship.mmg->rudder.straightening_minus, 0.5);
-  EXPECT_DOUBLE_EQ(s.cases[2].ship.mmg->rudder.straightening_plus, 0.640);  // the other sign as it was
-  EXPECT_DOUBLE_EQ(s.cases[3].ship.mmg->propeller.position, -0.5);
+  ASSERT_TRUE(s.cases[0].ship.model_as<MmgParameters>());
+  EXPECT_DOUBLE_EQ(s.cases[0].ship.model_as<MmgParameters>()->hull.N_r, -0.049);
+  EXPECT_DOUBLE_EQ(s.cases[1].ship.model_as<MmgParameters>()->hull.N_r, -0.06);
+  EXPECT_DOUBLE_EQ(s.cases[2].ship.model_as<MmgParameters>()->rudder.straightening_minus, 0.5);
+  EXPECT_DOUBLE_EQ(s.cases[2].ship.model_as<MmgParameters>()->rudder.straightening_plus, 0.640);  // the other sign as it was
+  EXPECT_DOUBLE_EQ(s.cases[3].ship.model_as<MmgParameters>()->propeller.position, -0.5);
   EXPECT_DOUBLE_EQ(s.cases[4].ship.approach_speed, 1.0);
   EXPECT_EQ(s.coefficient_scale, 1.0);  // an MMG file has no coefficient scale
 
@@ -154,9 +154,9 @@ sd = 0.02
   ASSERT_EQ(s.cases.size(), 7u);
   // 6 Y and 6 N hull derivatives, the two gamma_R, x'_P: 15 sampled inputs.
   EXPECT_EQ(s.cases[1].inputs.size(), 15u);
-  EXPECT_DOUBLE_EQ(s.cases[0].ship.mmg->hull.N_r, -0.049);  // the nominal case: the base values
+  EXPECT_DOUBLE_EQ(s.cases[0].ship.model_as<MmgParameters>()->hull.N_r, -0.049);  // the nominal case: the base values
   for (std::size_t k = 1; k < s.cases.size(); ++k) {
-    const MmgParameters& m = *s.cases[k].ship.mmg;
+    const MmgParameters& m = *s.cases[k].ship.model_as<MmgParameters>();
     EXPECT_NE(m.hull.N_r, -0.049);
     EXPECT_NE(m.hull.Y_vvv, -1.607);
     EXPECT_DOUBLE_EQ(m.hull.X_vv, -0.040);  // not sampled

@@ -36,7 +36,7 @@ std::string problem_of(const std::string& body) {
   return "";
 }
 
-double coefficient(const StudyCase& c, Coef k) { return c.ship.coefficients[k]; }
+double coefficient(const StudyCase& c, Coef k) { return c.ship.model_as<AbkowitzData>()->coefficients[k]; }
 
 constexpr const char* kQuickManeuvers = R"(
 [maneuvers]
@@ -67,8 +67,8 @@ options.classic = true
   const StudyCase& a = s.cases[0];
   EXPECT_EQ(a.name, "heavier");
   EXPECT_NEAR(coefficient(a, Coef::NRDOT), 92.7e-5, 1e-15);  // in the file's scale (1e-5)
-  ASSERT_TRUE(a.ship.propulsion);
-  EXPECT_EQ(a.ship.propulsion->plant.torque_exponent, 0);
+  ASSERT_TRUE(a.ship.model_as<AbkowitzData>()->propulsion);
+  EXPECT_EQ(a.ship.model_as<AbkowitzData>()->propulsion->plant.torque_exponent, 0);
   EXPECT_NEAR(a.ship.approach_speed, 12 * units::kKnot, 1e-12);
   EXPECT_EQ(a.options.integrator.kind, IntegratorKind::Adaptive);
   ASSERT_EQ(a.inputs.size(), 3u);
@@ -138,7 +138,7 @@ values = [73.1, 92.7]
   ASSERT_EQ(s.cases.size(), 4u);
   EXPECT_EQ(s.kind, "cases x grid");
   EXPECT_EQ(s.cases[3].name, "diesel: NRDOT=92.7");
-  EXPECT_EQ(s.cases[3].ship.propulsion->plant.torque_exponent, 0);
+  EXPECT_EQ(s.cases[3].ship.model_as<AbkowitzData>()->propulsion->plant.torque_exponent, 0);
 }
 
 // Issue 11 item 4: the bounds are checked from the first case, before the others are built.

@@ -23,7 +23,7 @@ namespace {
 //   M du/dt = -k u^2 - T,  x = M / (2k) ln(1 + k u0^2 / T),  t = M / sqrt(k T) atan(u0 sqrt(k / T)).
 struct ClosedFormStop {
   ShipFile file = load_ship_file(std::filesystem::path(SHIPMAN_SOURCE_DIR) / "data/ships/mariner.toml");
-  HullModel hull = hull_model(file.ship, symmetric(file.ship.coefficients));
+  HullModel hull = hull_model(file.ship, symmetric(file.ship.model_as<AbkowitzData>()->coefficients));
   // Without the propeller's asymmetry (Y0 = N0 = 0) the straight stop stays straight.
   static Coefficients symmetric(Coefficients c) {
     c[Coef::Y0] = 0;

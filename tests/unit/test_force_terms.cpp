@@ -24,16 +24,16 @@ const ShipFile& mariner() {
 }
 
 AbkowitzModel model_of(const ShipData& ship) {
-  return AbkowitzModel(ship.coefficients, ship.particulars.length_between_perpendiculars, ship.approach_speed,
-                       ship.scaling);
+  return AbkowitzModel(ship.model_as<AbkowitzData>()->coefficients, ship.particulars.length_between_perpendiculars, ship.approach_speed,
+                       ship.model_as<AbkowitzData>()->scaling);
 }
 
 /// The MARINER without its X fit (X0..XUUU as zero) and with one coefficient replaced.
 ShipData mariner_with(Coef c, double value) {
   ShipData ship = mariner().ship;
-  ship.propulsion.reset();
-  ship.coefficients[Coef::XU] = -0.0018;  // a plausible resistance slope in place of the fit
-  ship.coefficients[c] = value;
+  ship.model_as<AbkowitzData>()->propulsion.reset();
+  ship.model_as<AbkowitzData>()->coefficients[Coef::XU] = -0.0018;  // a plausible resistance slope in place of the fit
+  ship.model_as<AbkowitzData>()->coefficients[c] = value;
   return ship;
 }
 

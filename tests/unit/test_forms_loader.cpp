@@ -87,8 +87,8 @@ std::string with_propulsion(const std::string& section) {
 
 TEST(FormsLoader, TheBundledEssoOsakaReadsEveryKeyWithItsUnit) {
   const ShipFile f = parse_ship_file(esso_text(), "esso-osaka.toml");
-  ASSERT_TRUE(f.ship.forms.thrust_polynomial);
-  const ThrustPolynomialPropulsion& p = *f.ship.forms.thrust_polynomial;
+  ASSERT_TRUE(f.ship.model_as<AbkowitzData>()->forms.thrust_polynomial);
+  const ThrustPolynomialPropulsion& p = *f.ship.model_as<AbkowitzData>()->forms.thrust_polynomial;
   EXPECT_EQ(p.thrust.kind, PropellerPolynomialKind::SpeedRevolutions);
   ASSERT_EQ(p.thrust.coefficients.size(), 3u);
   EXPECT_DOUBLE_EQ(p.thrust.coefficients[0], -0.962e-5);
@@ -99,15 +99,15 @@ TEST(FormsLoader, TheBundledEssoOsakaReadsEveryKeyWithItsUnit) {
   EXPECT_DOUBLE_EQ(p.resistance.area, 26319.8);
   EXPECT_FALSE(p.approach_revolutions);  // solved for the approach
   EXPECT_FALSE(p.torque);
-  EXPECT_EQ(f.ship.forms.revolutions_law.kind, RevolutionsLawKind::Constant);
+  EXPECT_EQ(f.ship.model_as<AbkowitzData>()->forms.revolutions_law.kind, RevolutionsLawKind::Constant);
   // What the polynomial takes from the rest of the file.
   EXPECT_DOUBLE_EQ(p.length, 325.0);
   EXPECT_DOUBLE_EQ(p.water_density, 1025.0);
   EXPECT_DOUBLE_EQ(p.diameter, 9.10);
   EXPECT_DOUBLE_EQ(p.wake_fraction, 0.2);
 
-  ASSERT_TRUE(f.ship.forms.slipstream);
-  const SlipstreamForm& s = *f.ship.forms.slipstream;
+  ASSERT_TRUE(f.ship.model_as<AbkowitzData>()->forms.slipstream);
+  const SlipstreamForm& s = *f.ship.model_as<AbkowitzData>()->forms.slipstream;
   EXPECT_DOUBLE_EQ(s.rudder.rudder_area, 119.817);
   EXPECT_DOUBLE_EQ(s.rudder.rudder_position, -162.5);
   EXPECT_DOUBLE_EQ(s.rudder.slipstream_factor, 0.95);
@@ -141,8 +141,8 @@ TEST(FormsLoader, OtherUnitsAndTheOtherSpellingsOfEachKey) {
   text = edited(text, "thrust_coefficient = 0.59", "# no thrust_coefficient: the race from the net thrust");
   text = edited(text, "wake_fraction = 0.2 ", "wake_fraction = 0.2\nthrust_deduction = 0.2 ");
   const ShipFile f = parse_ship_file(text, "esso-osaka.toml");
-  ASSERT_TRUE(f.ship.forms.thrust_polynomial);
-  const ThrustPolynomialPropulsion& p = *f.ship.forms.thrust_polynomial;
+  ASSERT_TRUE(f.ship.model_as<AbkowitzData>()->forms.thrust_polynomial);
+  const ThrustPolynomialPropulsion& p = *f.ship.model_as<AbkowitzData>()->forms.thrust_polynomial;
   EXPECT_EQ(p.thrust.kind, PropellerPolynomialKind::AdvanceRatio);
   EXPECT_EQ(p.thrust.coefficients, (std::vector<double>{0.3, -0.25, -0.05}));
   ASSERT_TRUE(p.torque);
@@ -153,9 +153,9 @@ TEST(FormsLoader, OtherUnitsAndTheOtherSpellingsOfEachKey) {
   ASSERT_TRUE(p.approach_revolutions);
   EXPECT_NEAR(*p.approach_revolutions, 0.68, 1e-12);
   EXPECT_DOUBLE_EQ(p.thrust_deduction, 0.2);
-  EXPECT_EQ(f.ship.forms.revolutions_law.kind, RevolutionsLawKind::TorqueExponent);
-  EXPECT_DOUBLE_EQ(f.ship.forms.revolutions_law.torque_exponent, -0.5);
-  const SlipstreamForm& s = *f.ship.forms.slipstream;
+  EXPECT_EQ(f.ship.model_as<AbkowitzData>()->forms.revolutions_law.kind, RevolutionsLawKind::TorqueExponent);
+  EXPECT_DOUBLE_EQ(f.ship.model_as<AbkowitzData>()->forms.revolutions_law.torque_exponent, -0.5);
+  const SlipstreamForm& s = *f.ship.model_as<AbkowitzData>()->forms.slipstream;
   EXPECT_NEAR(s.rudder.rudder_area, 1289.7 * ft * ft, 1e-9);
   EXPECT_NEAR(s.rudder.rudder_position, -533.1 * ft, 1e-9);
   EXPECT_FALSE(s.thrust_coefficient);
@@ -168,11 +168,11 @@ TEST(FormsLoader, OtherUnitsAndTheOtherSpellingsOfEachKey) {
                                                      "revolutions = \"0.68 rev/s\"\n"
                                                      "revolutions_law = \"constant_power\"\n"),
                                      "esso-osaka.toml");
-  ASSERT_TRUE(g.ship.forms.thrust_polynomial->torque);
-  EXPECT_EQ(g.ship.forms.thrust_polynomial->torque->kind, PropellerPolynomialKind::SpeedRevolutions);
-  EXPECT_EQ(g.ship.forms.thrust_polynomial->torque->coefficients, (std::vector<double>{-1e-7, -2e-7, 3e-8}));
-  EXPECT_DOUBLE_EQ(*g.ship.forms.thrust_polynomial->approach_revolutions, 0.68);
-  EXPECT_EQ(g.ship.forms.revolutions_law.kind, RevolutionsLawKind::ConstantPower);
+  ASSERT_TRUE(g.ship.model_as<AbkowitzData>()->forms.thrust_polynomial->torque);
+  EXPECT_EQ(g.ship.model_as<AbkowitzData>()->forms.thrust_polynomial->torque->kind, PropellerPolynomialKind::SpeedRevolutions);
+  EXPECT_EQ(g.ship.model_as<AbkowitzData>()->forms.thrust_polynomial->torque->coefficients, (std::vector<double>{-1e-7, -2e-7, 3e-8}));
+  EXPECT_DOUBLE_EQ(*g.ship.model_as<AbkowitzData>()->forms.thrust_polynomial->approach_revolutions, 0.68);
+  EXPECT_EQ(g.ship.model_as<AbkowitzData>()->forms.revolutions_law.kind, RevolutionsLawKind::ConstantPower);
 }
 
 TEST(FormsLoader, MissingRequiredKeysAreNamedAtTheirSection) {
@@ -253,8 +253,8 @@ TEST(FormsLoader, ConstantPowerKeepsTorqueTimesRevolutionsAlongA35DegTurn) {
   PredictionSpec spec;
   spec.turning_parameter_rudders = {units::rad(35.0)};
   const Prediction p = predict(f.ship, spec, PredictionOptions{});
-  const AbkowitzModel model = *prediction_model(p).abkowitz();
-  const ThrustPolynomialPropulsion& tp = *f.ship.forms.thrust_polynomial;
+  const AbkowitzModel model = *prediction_model(p).get_if<AbkowitzModel>();
+  const ThrustPolynomialPropulsion& tp = *f.ship.model_as<AbkowitzData>()->forms.thrust_polynomial;
   const double u0 = f.ship.approach_speed, n0 = model.approach_revolutions();
   EXPECT_NEAR(model.revolutions(u0), n0, 1e-12 * n0);
   const double power0 = propeller_torque(tp, u0, n0) * n0;
@@ -274,7 +274,7 @@ TEST(FormsLoader, ConstantPowerKeepsTorqueTimesRevolutionsAlongA35DegTurn) {
   EXPECT_GT((n_max - n_min) / n0, 0.01);  // ... and the revolutions move with it
   // The law is used: with the revolutions held the turn differs.
   ShipData constant = f.ship;
-  constant.forms.revolutions_law.kind = RevolutionsLawKind::Constant;
+  constant.model_as<AbkowitzData>()->forms.revolutions_law.kind = RevolutionsLawKind::Constant;
   const Prediction q = predict(constant, spec, PredictionOptions{});
   EXPECT_GT(std::abs(*q.turning_parameters.at(0).parameters.steady_speed -
                      *turn.parameters.steady_speed), 1e-3);

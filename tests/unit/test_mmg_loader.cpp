@@ -84,8 +84,8 @@ void expect_error(const std::string& text, int line, const std::string& key, con
 }
 
 const MmgParameters& mmg_of(const ShipFile& f) {
-  if (!f.ship.mmg) throw std::runtime_error("not an MMG ship");
-  return *f.ship.mmg;
+  if (!f.ship.model_as<MmgParameters>()) throw std::runtime_error("not an MMG ship");
+  return *f.ship.model_as<MmgParameters>();
 }
 
 struct TableKeys {

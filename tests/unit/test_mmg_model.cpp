@@ -195,8 +195,8 @@ TEST(MmgModel, LinearDerivativesCarryTheDraftScaleAndTheRigidBody) {
 TEST(HullModel, DispatchesToTheModelItHolds) {
   const MmgModel mmg(kvlcc2(), kL, kU0);
   const HullModel hull = mmg;
-  EXPECT_NE(hull.mmg(), nullptr);
-  EXPECT_EQ(hull.abkowitz(), nullptr);
+  EXPECT_NE(hull.get_if<MmgModel>(), nullptr);
+  EXPECT_EQ(hull.get_if<AbkowitzModel>(), nullptr);
   EXPECT_EQ(hull.length(), kL);
   EXPECT_EQ(hull.approach_speed(), kU0);
   EXPECT_EQ(hull.approach_revolutions(), mmg.revolutions());

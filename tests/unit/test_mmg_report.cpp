@@ -75,7 +75,7 @@ TEST(MmgReport, TextReportHasTheParameterTableInsteadOfTheCoefficients) {
 
 TEST(MmgReport, TextReportShowsTheSelfPropulsionPointAndTheModel) {
   const Prediction& p = kvlcc2();
-  const MmgModel model = *prediction_model(p).mmg();
+  const MmgModel model = *prediction_model(p).get_if<MmgModel>();
   const std::string r = text_report(p);
   EXPECT_NE(r.find("MODEL: MMG STANDARD METHOD (YASUKAWA & YOSHIMURA 2015)"), std::string::npos);
   EXPECT_EQ(r.find("FORWARD SPEED U (AS IN 1965)"), std::string::npos);
@@ -106,7 +106,7 @@ TEST(MmgReport, DistancesOfTheSevenMetreModelHaveCentimetres) {
 
 TEST(MmgReport, ResultsJsonNamesTheModelAndListsTheParameters) {
   const Prediction& p = kvlcc2();
-  const MmgModel model = *prediction_model(p).mmg();
+  const MmgModel model = *prediction_model(p).get_if<MmgModel>();
   const auto j = results_json(p);
   EXPECT_EQ(j["ship"]["model"], "mmg");
   EXPECT_EQ(j["ship"]["coefficients_kind"], "linear_derivatives");

@@ -52,8 +52,8 @@ TEST(ShipOverrides, SetsValuesAsTheFileWould) {
                                       "--set");
   EXPECT_NEAR(set.ship.steering.rate, 1.5 * M_PI / 180, 1e-15);
   EXPECT_NEAR(plain.ship.steering.rate, 3.0 * M_PI / 180, 1e-15);
-  EXPECT_NEAR(set.ship.coefficients[Coef::NRDOT], 75.0e-5, 1e-15);
-  EXPECT_EQ(set.ship.coefficients[Coef::NV], plain.ship.coefficients[Coef::NV]);  // the rest of the section stays
+  EXPECT_NEAR(set.ship.model_as<AbkowitzData>()->coefficients[Coef::NRDOT], 75.0e-5, 1e-15);
+  EXPECT_EQ(set.ship.model_as<AbkowitzData>()->coefficients[Coef::NV], plain.ship.model_as<AbkowitzData>()->coefficients[Coef::NV]);  // the rest of the section stays
   EXPECT_NEAR(set.maneuvers.zigzags.at(0).rudder, 10 * M_PI / 180, 1e-15);
   EXPECT_EQ(set.maneuvers.zigzags.at(0).heading, plain.maneuvers.zigzags.at(0).heading);
   // Lines of the keys not set are the file's; the keys set are listed with their option.
@@ -66,10 +66,10 @@ TEST(ShipOverrides, SetsValuesAsTheFileWould) {
 TEST(ShipOverrides, ACoefficientWrittenInAnotherOrderSetsTheSameTerm) {
   // The MARINER file writes r' v'^2 as YRVV; YVVR and VVRY name the same term.
   const ShipFile set = load_ship_file(kMariner, {{"coefficients.YVVR", "15000"}}, "--set");
-  EXPECT_NEAR(set.ship.coefficients[Coef::YRVV], 15000e-5, 1e-15);
-  EXPECT_EQ(set.ship.coefficients.size(), load_ship_file(kMariner).ship.coefficients.size());
+  EXPECT_NEAR(set.ship.model_as<AbkowitzData>()->coefficients[Coef::YRVV], 15000e-5, 1e-15);
+  EXPECT_EQ(set.ship.model_as<AbkowitzData>()->coefficients.size(), load_ship_file(kMariner).ship.model_as<AbkowitzData>()->coefficients.size());
   const ShipFile table = load_ship_file(kMariner, {{"coefficients", "{ NVVR = -5000 }"}}, "--set");
-  EXPECT_NEAR(table.ship.coefficients[Coef::NRVV], -5000e-5, 1e-15);
+  EXPECT_NEAR(table.ship.model_as<AbkowitzData>()->coefficients[Coef::NRVV], -5000e-5, 1e-15);
 }
 
 TEST(ShipOverrides, ProblemsNameTheOptionOrTheFileLine) {

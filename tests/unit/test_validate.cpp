@@ -52,13 +52,13 @@ TEST(Validate, MarinerAndItsManeuversAreValid) {
 TEST(Validate, PredictRefusesASingularMassMatrix) {
   ShipData ship = mariner();
   // YVDOT NRDOT - YRDOT NVDOT = 0: the sway-yaw block is singular.
-  ship.coefficients[Coef::YRDOT] = ship.coefficients[Coef::YVDOT];
-  ship.coefficients[Coef::NVDOT] = ship.coefficients[Coef::NRDOT];
+  ship.model_as<AbkowitzData>()->coefficients[Coef::YRDOT] = ship.model_as<AbkowitzData>()->coefficients[Coef::YVDOT];
+  ship.model_as<AbkowitzData>()->coefficients[Coef::NVDOT] = ship.model_as<AbkowitzData>()->coefficients[Coef::NRDOT];
   const std::string m = predict_error(ship);
   EXPECT_NE(m.find("coefficients.YRDOT: the sway-yaw mass matrix must be positive definite"), std::string::npos) << m;
   // A diagonal term <= 0, named by its key.
   ship = mariner();
-  ship.coefficients[Coef::NRDOT] = -ship.coefficients[Coef::NRDOT];
+  ship.model_as<AbkowitzData>()->coefficients[Coef::NRDOT] = -ship.model_as<AbkowitzData>()->coefficients[Coef::NRDOT];
   const std::string n = predict_error(ship);
   EXPECT_NE(n.find("coefficients.NRDOT: NRDOT = Iz' - Nrdot' must be positive"), std::string::npos) << n;
 }
@@ -66,19 +66,19 @@ TEST(Validate, PredictRefusesASingularMassMatrix) {
 TEST(Validate, TheRigidBodyOfHydrodynamicOnlyCoefficients) {
   // rigid_body = "separate" needs m', x'G, I'z; x'G is a ratio and must lie in the hull.
   ShipData ship = mariner();
-  ship.rigid_body.terms = RigidBodyTerms::Separate;
-  ship.rigid_body.iz.reset();  // the MARINER file's iz_prime, informational there
+  ship.model_as<AbkowitzData>()->rigid_body.terms = RigidBodyTerms::Separate;
+  ship.model_as<AbkowitzData>()->rigid_body.iz.reset();  // the MARINER file's iz_prime, informational there
   const std::string missing = predict_error(ship);
   for (const char* key : {"model.mass_prime: missing", "model.xg_prime: missing", "model.iz_prime: missing"})
     EXPECT_NE(missing.find(key), std::string::npos) << missing;
-  ship.rigid_body.mass = 798e-5;
-  ship.rigid_body.iz = 39.2e-5;
-  ship.rigid_body.xg = -2300;  // -0.023 typed in the coefficients' scale 1e-5
+  ship.model_as<AbkowitzData>()->rigid_body.mass = 798e-5;
+  ship.model_as<AbkowitzData>()->rigid_body.iz = 39.2e-5;
+  ship.model_as<AbkowitzData>()->rigid_body.xg = -2300;  // -0.023 typed in the coefficients' scale 1e-5
   const std::string outside = predict_error(ship);
   EXPECT_NE(outside.find("model.xg_prime: x'G = xG/L must lie within the hull"), std::string::npos) << outside;
   // The mass terms are then m' less the hydrodynamic ones: the MARINER's XUDOT 840e-5 is
   // m' + 42e-5, so as a hydrodynamic X'udot it leaves m' - XUDOT < 0.
-  ship.rigid_body.xg = -0.023;
+  ship.model_as<AbkowitzData>()->rigid_body.xg = -0.023;
   EXPECT_NE(predict_error(ship).find("coefficients.XUDOT: m' - XUDOT"), std::string::npos);
 }
 
@@ -95,7 +95,7 @@ TEST(Validate, EveryProblemIsReportedAtOnce) {
   ship.steering.rate = -1;
   ship.steering.time_lag = -2;
   ship.approach_speed = 0;
-  ship.coefficients[Coef::XUDOT] = 0;
+  ship.model_as<AbkowitzData>()->coefficients[Coef::XUDOT] = 0;
   const auto problems = validate(ship);
   EXPECT_TRUE(has_key(problems, "steering.rate"));
   EXPECT_TRUE(has_key(problems, "steering.time_lag"));
@@ -255,6 +255,6 @@ TEST(WorkEstimate, TurnBoundFallsBackToTheTimeLimit) {
   EXPECT_NEAR(at35 - at5, units::rad(30.0) / rate.rudder_rate, 1e-9);
   // An unstable ship has no linear rate.
   ShipData ship = mariner();
-  ship.coefficients[Coef::NR] = -ship.coefficients[Coef::NR];
+  ship.model_as<AbkowitzData>()->coefficients[Coef::NR] = -ship.model_as<AbkowitzData>()->coefficients[Coef::NR];
   EXPECT_EQ(linear_turn_rate(ship).yaw_rate_per_rudder, 0);
 }

@@ -33,7 +33,7 @@ XFitResult fit(const PropulsionData& data, double u0_kn) {
 /// EHP ~ V^3.2 from the 15 kn row: invented for these tests, which use them only where
 /// the fit is shown to leave them out, or to give the 20 kn approach a resistance.
 PropulsionData extended_to(double top_kn) {
-  PropulsionData data = *mariner().propulsion;
+  PropulsionData data = *mariner().model_as<AbkowitzData>()->propulsion;
   const double v15 = data.speeds.back(), p15 = data.effective_power.back();
   for (double kn = 16; kn <= top_kn + 1e-9; kn += 1) {
     data.speeds.push_back(kn * units::kKnot);
@@ -52,7 +52,7 @@ bool any_warning(const XFitResult& f, const std::string& text) {
 }  // namespace
 
 TEST(XFitSpeeds, RowsAboveTheApproachSpeedAreLeftOutAndDoNotChangeTheFit) {
-  const XFitResult plain = fit(*mariner().propulsion, 15);
+  const XFitResult plain = fit(*mariner().model_as<AbkowitzData>()->propulsion, 15);
   const XFitResult extended = fit(extended_to(20), 15);
   ASSERT_EQ(extended.rows.size(), plain.rows.size());  // 7 to 15 kn, as the report
   EXPECT_EQ(extended.X0, plain.X0);
@@ -73,7 +73,7 @@ TEST(XFitSpeeds, TheFirstRowAboveTheApproachSpeedIsKept) {
 
 TEST(XFitSpeeds, ApproachSpeedBeyondTheTableSaysWhatToDo) {
   try {
-    (void)fit(*mariner().propulsion, 20);
+    (void)fit(*mariner().model_as<AbkowitzData>()->propulsion, 20);
     FAIL() << "expected an InputError";
   } catch (const InputError& e) {
     const std::string m = message_of(e);
@@ -95,15 +95,15 @@ TEST(XFitSpeeds, TwentyKnotsFromAnExtendedTableLeavesOutRowsWithoutAnOperatingPo
   EXPECT_TRUE(any_warning(f, "no operating point inside the open-water table"));
   // Every row used has its operating point inside the table (no extrapolation allowed).
   for (const XFitRow& r : f.rows) {
-    EXPECT_GE(r.advance_ratio, mariner().propulsion->open_water.J.front()) << r.speed / units::kKnot << " kn";
-    EXPECT_LE(r.advance_ratio, mariner().propulsion->open_water.J.back()) << r.speed / units::kKnot << " kn";
+    EXPECT_GE(r.advance_ratio, mariner().model_as<AbkowitzData>()->propulsion->open_water.J.front()) << r.speed / units::kKnot << " kn";
+    EXPECT_LE(r.advance_ratio, mariner().model_as<AbkowitzData>()->propulsion->open_water.J.back()) << r.speed / units::kKnot << " kn";
   }
   // The fit holds at the approach speed: X' there is the constant term, near 0.
   EXPECT_LT(std::abs(f.X0), 1e-5);
 }
 
 TEST(XFitSpeeds, FewerThanFourRowsWithAnOperatingPointIsAnErrorThatSaysWhatToDo) {
-  PropulsionData data = *mariner().propulsion;
+  PropulsionData data = *mariner().model_as<AbkowitzData>()->propulsion;
   auto& ow = data.open_water;
   // Keep J >= 0.75 only: at 15 kn J0 = 0.85, and below about 13 kn J falls under 0.75.
   std::size_t first = 0;

@@ -6,10 +6,13 @@
 
 #include <array>
 #include <optional>
+#include <string>
 #include <utility>
+#include <vector>
 
 #include "shipman/core/state.hpp"
 #include "shipman/model/coefficients.hpp"
+#include "shipman/model/divergence_hints.hpp"
 #include "shipman/model/ship.hpp"
 #include "shipman/model/term_kernel.hpp"
 
@@ -76,6 +79,17 @@ class AbkowitzModel {
   /// forms.
   Coefficients linear_derivatives() const;
 
+  /// The divergence diagnosis's words for this model's inputs (maneuver/hull_dynamics.cpp).
+  static const DivergenceHints& divergence_hints();
+  /// How the model makes its surge force beyond the coefficients, in a few words for
+  /// `shipman check` ("" when by the coefficients alone).
+  std::string surge_summary() const;
+  /// The force that drives the motion at `x` ('X', 'Y' or 'N'), or 0 when the model cannot tell.
+  char driving_force(const NondimState& x) const;
+  /// The terms that make equation `equation` at `x`, largest first, at most 3; none for a
+  /// model without terms.
+  std::vector<ForceTerm> dominant_terms(char equation, const NondimState& x) const;
+
   const Coefficients& coefficients() const { return c_; }
   const ModelForms& forms() const { return forms_; }
   double length() const { return length_; }
@@ -111,5 +125,9 @@ class AbkowitzModel {
 /// DOT coefficients as given, or, for hydrodynamic-only coefficients, m' - XUDOT, m' - YVDOT,
 /// m' x'G - YRDOT, m' x'G - NVDOT, I'z - NRDOT.
 AbkowitzModel::MassMatrix mass_matrix_of(const Coefficients& c, const RigidBody& rigid_body);
+
+/// The Abkowitz model of a ship whose `[model] type` is "abkowitz" (model/hull_data.hpp),
+/// with `coefficients`: the ship's, or a prediction's with the fitted X terms in place.
+AbkowitzModel make_model(const AbkowitzData& data, const ShipData& ship, const Coefficients& coefficients);
 
 }  // namespace shipman

@@ -9,23 +9,12 @@
 
 #include "shipman/model/hull_model.hpp"
 #include "shipman/model/coefficients.hpp"
+#include "shipman/model/divergence_hints.hpp"
 
 namespace shipman {
 
-/// A state in the model's non-dimensional variables: du' = (u - u0)/u, v' = v/u,
-/// r' = r L/u, and the rudder angle delta [rad].
-struct NondimState {
-  double du = 0, v = 0, r = 0, delta = 0;
-};
-
 /// The monomial's value at `x` (0 for the mass terms, which multiply accelerations).
 double term_monomial(const Monomial& m, const NondimState& x);
-
-/// One term of f1, f2 or f3: its monomial, and coefficient * monomial (non-dimensional force).
-struct ForceTerm {
-  Monomial monomial;
-  double value = 0;
-};
 
 /// Every term the set gives of equation 'X', 'Y' or 'N' at `x`, largest |value| first.
 /// Their sum is the model's force (AbkowitzModel::forces).

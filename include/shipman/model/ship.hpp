@@ -10,12 +10,8 @@
 
 #include "shipman/core/enum_names.hpp"
 #include "shipman/core/units.hpp"
-#include "shipman/model/coefficients.hpp"
-#include "shipman/model/mmg.hpp"
-#include "shipman/model/slipstream.hpp"
+#include "shipman/model/hull_data.hpp"
 #include "shipman/model/stopping_data.hpp"
-#include "shipman/propulsion/propulsion_data.hpp"
-#include "shipman/propulsion/thrust_polynomial.hpp"
 
 namespace shipman {
 
@@ -54,63 +50,6 @@ struct SteeringGear {
   double max_angle = 0;  ///< largest rudder angle either side [rad], > 0
   SteeringModel model = SteeringModel::ConstantRate;
   double servo_time_constant = 1.0;  ///< T of the servo [s], > 0
-};
-
-/// Which speed the model is made non-dimensional by (docs/model.md section 2).
-enum class SpeedScaling {
-  ForwardSpeed,  ///< u, as in 1965: v' = v/u, du' = (u-u0)/u
-  TotalSpeed,    ///< U = sqrt(u^2+v^2), as in later PMM sets: v' = v/U, du' = (u-u0)/U
-};
-/// The names of SpeedScaling in files, on the command line and in results.json (name_of, parse_name).
-template <>
-struct EnumNames<SpeedScaling> {
-  static constexpr std::array<EnumName<SpeedScaling>, 2> table{
-      {{SpeedScaling::ForwardSpeed, "forward_speed"}, {SpeedScaling::TotalSpeed, "total_speed"}}};
-};
-
-/// Whether the coefficients hold the rigid body's parts (docs/model.md section 3.3).
-enum class RigidBodyTerms {
-  Included,  ///< as the 1965 tables: XUDOT = m' - X'udot, YR = Yr - m', XVR = Xvr + m', ...
-  Separate,  ///< hydrodynamic derivatives only; the rigid body is given by m', x'G, I'z
-};
-/// The names of RigidBodyTerms in files, on the command line and in results.json (name_of, parse_name).
-template <>
-struct EnumNames<RigidBodyTerms> {
-  static constexpr std::array<EnumName<RigidBodyTerms>, 2> table{
-      {{RigidBodyTerms::Included, "included"}, {RigidBodyTerms::Separate, "separate"}}};
-};
-
-/// The rigid body in the prime system (docs/model.md section 2), and how the coefficients
-/// hold it. With Separate, mass, xg and iz are required; with Included, mass and xg are
-/// optional and, given, make the centripetal terms exact in the total-speed scaling.
-struct RigidBody {
-  RigidBodyTerms terms = RigidBodyTerms::Included;
-  std::optional<double> mass;  ///< m' = m / (rho/2 L^3)
-  std::optional<double> xg;    ///< x'G = xG / L, positive forward of the origin
-  std::optional<double> iz;    ///< I'z = Iz / (rho/2 L^5)
-};
-
-/// `[rudder] inflow = "slipstream"` (docs/ship-file.md, docs/propulsion-forms.md section 2):
-/// every term whose monomial has delta is a rudder term, taken at the effective angle e
-/// and scaled by (c/V)^2, c the inflow speed of the propeller race.
-struct SlipstreamForm {
-  SlipstreamRudder rudder;
-  /// KT of the race's thrust KT rho n^2 D^4 (the source's estimate); unset: the thrust
-  /// polynomial's net thrust / (N_p (1 - t)).
-  std::optional<double> thrust_coefficient;
-  /// The hull's YV, YR, NV, NR hold the rudder at the approach inflow c0 (Abkowitz 1980).
-  bool hull_holds_approach_rudder = true;
-  /// Y0 and N0 scale with (uA / 2V)^2, the propeller race's induced velocity (the source's form).
-  bool induced_velocity_asymmetry = false;
-};
-
-/// The rudder-inflow and propulsion forms beyond the 1965 model (issue 12, item 3).
-struct ModelForms {
-  /// `[propulsion] form = "thrust_polynomial"`: X gets (T(u, n) - R(u)) / (rho/2 L^2 V^2).
-  std::optional<ThrustPolynomialPropulsion> thrust_polynomial;
-  RevolutionsLaw revolutions_law;  ///< with the thrust polynomial
-  std::optional<SlipstreamForm> slipstream;
-  bool any() const { return thrust_polynomial || slipstream; }
 };
 
 /// The straight course every maneuver starts from (docs/model.md section 8.3; issue 5).
@@ -200,15 +139,10 @@ struct ShipData {
   std::string identification;
   Particulars particulars;
   double approach_speed = 0;                ///< u0 [m/s]
-  std::optional<PropulsionData> propulsion; ///< present: XU, XUU, XUUU, X0 are fitted
   SteeringGear steering;
-  Coefficients coefficients;                ///< non-dimensional
-  SpeedScaling scaling = SpeedScaling::ForwardSpeed;
-  RigidBody rigid_body;                     ///< `[model] rigid_body`, mass_prime, xg_prime, iz_prime
-  ModelForms forms;                         ///< `[rudder]` and `[propulsion]` beyond the 1965 forms
-  /// `[model] type = "mmg"`: the MMG standard method's parameters (docs/mmg.md); the
-  /// Abkowitz fields above (coefficients, propulsion, scaling, rigid_body, forms) are then unused.
-  std::optional<MmgParameters> mmg;
+  /// The hull model's own data, the alternative `[model] type` names (model/hull_data.hpp):
+  /// the Abkowitz coefficients with their propulsion and forms, or the MMG parameters.
+  HullData model;
   /// `[model] initial_condition` when the ship file gives it; unset, the prediction's
   /// options decide (PredictionOptions::initial_condition: the equilibrium, or the 1965
   /// neutral start with `--classic`).
@@ -217,7 +151,27 @@ struct ShipData {
   /// unset, the crash stop is not run and IMO 5.5 is not assessed.
   std::optional<StoppingData> stopping;
   DisplayUnits display;
-  std::optional<double> iz_prime;           ///< Iz' (non-dim); the same as rigid_body.iz
+  std::optional<double> iz_prime;           ///< Iz' (non-dim) of an Abkowitz ship; the same as its rigid_body.iz
+
+  /// The model data if it is a `Data` (AbkowitzData, MmgParameters, ...), else nullptr: for
+  /// a model's own code and tests; everything else reaches the model through std::visit.
+  template <class Data>
+  const Data* model_as() const { return std::get_if<Data>(&model); }
+  template <class Data>
+  Data* model_as() { return std::get_if<Data>(&model); }
 };
+
+/// The ship's thrust polynomial (`[propulsion] form = "thrust_polynomial"`, a form of the
+/// Abkowitz model), or nullptr.
+inline const ThrustPolynomialPropulsion* thrust_polynomial_of(const ShipData& ship) {
+  const AbkowitzData* a = ship.model_as<AbkowitzData>();
+  return a && a->forms.thrust_polynomial ? &*a->forms.thrust_polynomial : nullptr;
+}
+/// The resistance and propeller data the X coefficients are fitted from (`[resistance]`,
+/// `[open_water]`, ... of an Abkowitz ship), or nullptr.
+inline const PropulsionData* propulsion_of(const ShipData& ship) {
+  const AbkowitzData* a = ship.model_as<AbkowitzData>();
+  return a && a->propulsion ? &*a->propulsion : nullptr;
+}
 
 }  // namespace shipman
