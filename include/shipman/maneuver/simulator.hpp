@@ -11,6 +11,7 @@
 /// with dense output and located events, and fixed-step Runge-Kutta 4 whose steps are cut where
 /// the model's mode changes.
 
+#include <array>
 #include <functional>
 #include <optional>
 #include <string>
@@ -18,6 +19,7 @@
 #include <utility>
 #include <vector>
 
+#include "shipman/core/enum_names.hpp"
 #include "shipman/core/state.hpp"
 #include "shipman/maneuver/dynamics.hpp"
 #include "shipman/maneuver/rudder.hpp"
@@ -29,6 +31,13 @@ enum class IntegratorKind {
   Classic,   ///< the 1965 semi-implicit Euler step, dt = 1 s (integrate/classic_euler.hpp)
   Adaptive,  ///< Dormand-Prince 5(4), error-controlled, dense output, located events
   FixedRk4,  ///< classical Runge-Kutta 4 at `classic_step`; events on the step's cubic Hermite interpolant (the crash stop)
+};
+/// The names of the `integrator` option (ship file, study file, --integrator). FixedRk4 has
+/// none: the crash stop chooses it, no file or option does.
+template <>
+struct EnumNames<IntegratorKind> {
+  static constexpr std::array<EnumName<IntegratorKind>, 2> table{
+      {{IntegratorKind::Adaptive, "adaptive"}, {IntegratorKind::Classic, "classic"}}};
 };
 
 struct IntegratorOptions {
