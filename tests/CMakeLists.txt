@@ -13,6 +13,7 @@ add_executable(shipman_tests
   unit/test_output_set.cpp
   unit/test_history_csv.cpp
   unit/test_validate.cpp
+  unit/test_enum_names.cpp
   unit/test_xfit_speeds.cpp
   unit/test_ship_overrides.cpp
   unit/test_provenance.cpp

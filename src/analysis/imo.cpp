@@ -17,14 +17,7 @@ double second_overshoot_limit_10_10(double l_over_v) {
   return 17.5 + 0.75 * l_over_v;
 }
 
-const char* verdict_name(Verdict v) {
-  switch (v) {
-    case Verdict::Passes: return "pass";
-    case Verdict::Fails: return "fail";
-    case Verdict::Incomplete: return "incomplete";
-  }
-  return "incomplete";
-}
+const char* verdict_name(Verdict v) { return name_of(v).data(); }  // a literal: NUL-terminated
 
 std::size_t Assessment::within_scope() const {
   return static_cast<std::size_t>(std::count_if(criteria.begin(), criteria.end(), [](const Criterion& c) { return c.within_scope; }));

@@ -44,23 +44,7 @@ constexpr std::array kUnits = {
 
 }  // namespace
 
-std::string_view dimension_name(Dimension d) {
-  switch (d) {
-    case Dimension::Length: return "length";
-    case Dimension::Speed: return "speed";
-    case Dimension::Power: return "power";
-    case Dimension::Density: return "density";
-    case Dimension::Mass: return "mass";
-    case Dimension::Time: return "time";
-    case Dimension::Angle: return "angle";
-    case Dimension::AngularRate: return "angular rate";
-    case Dimension::Area: return "area";
-    case Dimension::RotationRate: return "rotation rate";
-    case Dimension::Volume: return "volume";
-    case Dimension::MomentOfInertia: return "moment of inertia";
-  }
-  return "?";
-}
+std::string_view dimension_name(Dimension d) { return name_of(d); }
 
 std::optional<double> to_si(Dimension d, std::string_view unit) {
   for (const auto& e : kUnits)

@@ -58,15 +58,6 @@ std::vector<MmgParameterRow> mmg_parameter_rows(const MmgParameters& p, double r
   };
 }
 
-std::string_view mmg_group_name(MmgParameterGroup g) {
-  switch (g) {
-    case MmgParameterGroup::Ship: return "SHIP";
-    case MmgParameterGroup::AddedMass: return "ADDED MASS";
-    case MmgParameterGroup::Hull: return "HULL";
-    case MmgParameterGroup::Propeller: return "PROPELLER";
-    case MmgParameterGroup::Rudder: return "RUDDER";
-  }
-  return "";
-}
+std::string_view mmg_group_name(MmgParameterGroup g) { return name_of(g); }
 
 }  // namespace shipman

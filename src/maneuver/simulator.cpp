@@ -15,14 +15,7 @@ bool DivergenceCause::same_as(const DivergenceCause& o) const {
   return true;
 }
 
-const char* outcome_name(Outcome outcome) {
-  switch (outcome) {
-    case Outcome::Completed: return "completed";
-    case Outcome::TimeLimited: return "time_limit";
-    case Outcome::Failed: return "failed";
-  }
-  return "failed";
-}
+const char* outcome_name(Outcome outcome) { return name_of(outcome).data(); }  // a literal: NUL-terminated
 
 template class BasicSimulator<HullDynamics>;
 

@@ -109,14 +109,6 @@ bool needs_torque(const RevolutionsLaw& law) { return law.kind != RevolutionsLaw
 double exponent_of(const RevolutionsLaw& law) {
   return law.kind == RevolutionsLawKind::ConstantPower ? -1.0 : law.torque_exponent;
 }
-const char* law_name(const RevolutionsLaw& law) {
-  switch (law.kind) {
-    case RevolutionsLawKind::Constant: return "constant";
-    case RevolutionsLawKind::TorqueExponent: return "torque_exponent";
-    case RevolutionsLawKind::ConstantPower: return "constant_power";
-  }
-  return "?";
-}
 
 }  // namespace
 
@@ -189,7 +181,7 @@ RevolutionsResult revolutions_at_speed(const ThrustPolynomialPropulsion& p, cons
   if (!(n0 > 0 && finite(n0))) return {0, fmt::format("the approach revolutions n0 = {:g} rev/s are not positive", n0)};
   if (law.kind == RevolutionsLawKind::Constant) return {n0, ""};
   if (!p.torque)
-    return {0, fmt::format("revolutions_law = \"{}\" needs the torque form Q(u, n) (propulsion.torque)", law_name(law))};
+    return {0, fmt::format("revolutions_law = \"{}\" needs the torque form Q(u, n) (propulsion.torque)", name_of(law.kind))};
   const double type = exponent_of(law);
   if (!finite(type)) return {0, fmt::format("the torque exponent TYPE must be finite, found {:g}", type)};
   const double Q0 = propeller_torque(p, u0, n0);
@@ -340,7 +332,7 @@ std::vector<InputProblem> validate(const ThrustPolynomialPropulsion& p, const Re
     if (!p.torque) {
       add("propulsion.torque", fmt::format("missing; revolutions_law = \"{}\" needs the torque form Q(u, n) of the "
                                            "propeller (or use revolutions_law = \"constant\")",
-                                           law_name(law)));
+                                           name_of(law.kind)));
     } else if (polynomial(*p.torque, torque_key(p), "torque") && usable && n0.ok()) {
       const double Q0 = propeller_torque(p, u0, n0.n);
       if (!(Q0 > 0 && finite(Q0))) {

@@ -6,16 +6,7 @@
 
 namespace shipman {
 
-std::string_view engine_phase_name(EnginePhase phase) {
-  switch (phase) {
-    case EnginePhase::Reversing: return "reversing";
-    case EnginePhase::Coasting: return "coasting";
-    case EnginePhase::Braking: return "braking";
-    case EnginePhase::Starting: return "starting";
-    case EnginePhase::Astern: return "astern";
-  }
-  return "?";
-}
+std::string_view engine_phase_name(EnginePhase phase) { return name_of(phase); }
 
 double EngineApproach::power() const { return 2 * std::numbers::pi * revolutions * torque; }
 double EngineApproach::rated_torque() const { return rated_power / (2 * std::numbers::pi * rated_revolutions); }

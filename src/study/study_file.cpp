@@ -31,16 +31,7 @@
 
 namespace shipman {
 
-const char* case_role_name(CaseRole role) {
-  switch (role) {
-    case CaseRole::Named: return "case";
-    case CaseRole::Grid: return "grid";
-    case CaseRole::Nominal: return "nominal";
-    case CaseRole::Sample: return "sample";
-    case CaseRole::Base: return "base";
-  }
-  return "";
-}
+const char* case_role_name(CaseRole role) { return name_of(role).data(); }  // a literal: NUL-terminated
 
 namespace {
 

@@ -114,13 +114,9 @@ StudyResults study_results_from_json(const nlohmann::ordered_json& j, const std:
       c.index = cj.at("index").get<std::size_t>();
       c.name = cj.at("name").get<std::string>();
       const std::string role = cj.at("role").get<std::string>();
-      bool known = false;
-      for (CaseRole k : {CaseRole::Named, CaseRole::Grid, CaseRole::Nominal, CaseRole::Sample, CaseRole::Base})
-        if (role == case_role_name(k)) {
-          c.role = k;
-          known = true;
-        }
+      const auto known = parse_name<CaseRole>(role);
       if (!known) throw bad(fmt::format("unknown case role \"{}\"", role));
+      c.role = *known;
       c.status = cj.at("status").get<std::string>();
       c.message = cj.at("message").get<std::string>();
       for (const auto& ij : cj.at("inputs")) {

@@ -3,9 +3,12 @@
 /// explanatory notes MSC/Circ.1053; definitions in docs/imo.md. L is the length between
 /// perpendiculars [m] and V the approach (test) speed [m/s], as the resolution uses them.
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "shipman/core/enum_names.hpp"
 
 namespace shipman::imo {
 
@@ -46,7 +49,20 @@ enum class Verdict {
   Fails,       ///< an assessed criterion fails (whatever the others)
   Incomplete,  ///< none fails, but a criterion within scope was not assessed: no verdict
 };
-/// "pass", "fail", "incomplete" (results.json's imo.verdict).
+}  // namespace shipman::imo
+
+namespace shipman {
+/// The names of Verdict in results.json's imo.verdict (name_of).
+template <>
+struct EnumNames<imo::Verdict> {
+  static constexpr std::array<EnumName<imo::Verdict>, 3> table{
+      {{imo::Verdict::Passes, "pass"}, {imo::Verdict::Fails, "fail"}, {imo::Verdict::Incomplete, "incomplete"}}};
+};
+}  // namespace shipman
+
+namespace shipman::imo {
+
+/// name_of(v), as a C string.
 const char* verdict_name(Verdict v);
 
 struct Assessment {

@@ -5,10 +5,13 @@
 /// The report's own constants (1 kn = 1.6878 ft/s, 1 hp = 550 ft lb/s) agree with these
 /// exact definitions to 6e-6; see docs/conventions.md.
 
+#include <array>
 #include <numbers>
 #include <optional>
 #include <string>
 #include <string_view>
+
+#include "shipman/core/enum_names.hpp"
 
 namespace shipman::units {
 
@@ -34,7 +37,31 @@ enum class Dimension {
   MomentOfInertia,  ///< kg*m2, t*m2, slug*ft2 (the shaft line's polar moment of inertia)
 };
 
-/// Name of a dimension, for messages ("length", "speed", ...).
+}  // namespace shipman::units
+
+namespace shipman {
+/// The names of Dimension in messages ("expected a length", name_of).
+template <>
+struct EnumNames<units::Dimension> {
+  using D = units::Dimension;
+  static constexpr std::array<EnumName<D>, 12> table{{{D::Length, "length"},
+                                                      {D::Speed, "speed"},
+                                                      {D::Power, "power"},
+                                                      {D::Density, "density"},
+                                                      {D::Mass, "mass"},
+                                                      {D::Time, "time"},
+                                                      {D::Angle, "angle"},
+                                                      {D::AngularRate, "angular rate"},
+                                                      {D::Area, "area"},
+                                                      {D::RotationRate, "rotation rate"},
+                                                      {D::Volume, "volume"},
+                                                      {D::MomentOfInertia, "moment of inertia"}}};
+};
+}  // namespace shipman
+
+namespace shipman::units {
+
+/// name_of(d): the name of a dimension, for messages ("length", "speed", ...).
 std::string_view dimension_name(Dimension d);
 
 /// Factor that converts a value in `unit` to SI, or nothing when `unit` is not a known

@@ -4,15 +4,26 @@
 /// units (or the paper's non-dimensional prime), and its unit. The reports' parameter
 /// tables and results.json's `mmg` block are written from it, so the three agree.
 
+#include <array>
 #include <string_view>
 #include <vector>
 
+#include "shipman/core/enum_names.hpp"
 #include "shipman/model/mmg.hpp"
 
 namespace shipman {
 
 /// Which part of the model a parameter belongs to, in the order the reports group them.
 enum class MmgParameterGroup { Ship, AddedMass, Hull, Propeller, Rudder };
+/// The group's heading in the reports (name_of).
+template <>
+struct EnumNames<MmgParameterGroup> {
+  static constexpr std::array<EnumName<MmgParameterGroup>, 5> table{{{MmgParameterGroup::Ship, "SHIP"},
+                                                                     {MmgParameterGroup::AddedMass, "ADDED MASS"},
+                                                                     {MmgParameterGroup::Hull, "HULL"},
+                                                                     {MmgParameterGroup::Propeller, "PROPELLER"},
+                                                                     {MmgParameterGroup::Rudder, "RUDDER"}}};
+};
 
 struct MmgParameterRow {
   MmgParameterGroup group;
@@ -28,7 +39,7 @@ struct MmgParameterRow {
 /// (given or solved, MmgModel::revolutions()); the row is the last of the propeller's.
 std::vector<MmgParameterRow> mmg_parameter_rows(const MmgParameters& p, double revolutions);
 
-/// The group's heading in the reports: "HULL", "ADDED MASS", ...
+/// name_of(g): the group's heading in the reports, "HULL", "ADDED MASS", ...
 std::string_view mmg_group_name(MmgParameterGroup g);
 
 }  // namespace shipman

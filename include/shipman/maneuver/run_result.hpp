@@ -1,10 +1,12 @@
 #pragma once
 /// How a simulation ended: its status, its outcome and, for a divergence, its diagnosis.
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "shipman/core/enum_names.hpp"
 #include "shipman/model/force_terms.hpp"
 
 namespace shipman {
@@ -22,7 +24,13 @@ enum class Outcome {
   Failed,       ///< the simulation diverged: RunResult::message says when, where and why
 };
 
-/// "completed", "time_limit" or "failed" (results.json's run.status).
+/// The names of Outcome in results.json's run.status (name_of).
+template <>
+struct EnumNames<Outcome> {
+  static constexpr std::array<EnumName<Outcome>, 3> table{
+      {{Outcome::Completed, "completed"}, {Outcome::TimeLimited, "time_limit"}, {Outcome::Failed, "failed"}}};
+};
+/// name_of(outcome), as a C string.
 const char* outcome_name(Outcome outcome);
 
 /// Why a run diverged, without its time or state: runs that diverge alike share it.

@@ -27,10 +27,12 @@
 /// (k0 = c L^4 / (2 N_p (1 - t) D^4) ...); degree 3 and more in J is not, and needs n > 0.
 /// Every function here is pure; SI throughout (n in rev/s).
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "shipman/core/enum_names.hpp"
 #include "shipman/core/errors.hpp"
 
 namespace shipman {
@@ -80,6 +82,14 @@ enum class RevolutionsLawKind {
   Constant,        ///< n = n0
   TorqueExponent,  ///< Q(u, n) / Q0 = (n / n0)^TYPE (the 1965 report's power-plant law)
   ConstantPower,   ///< Q n = Q0 n0 (TYPE = -1)
+};
+/// The names of RevolutionsLawKind: the ship file's propulsion.revolutions_law (name_of, parse_name).
+template <>
+struct EnumNames<RevolutionsLawKind> {
+  static constexpr std::array<EnumName<RevolutionsLawKind>, 3> table{
+      {{RevolutionsLawKind::Constant, "constant"},
+       {RevolutionsLawKind::TorqueExponent, "torque_exponent"},
+       {RevolutionsLawKind::ConstantPower, "constant_power"}}};
 };
 
 struct RevolutionsLaw {

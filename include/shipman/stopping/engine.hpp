@@ -3,8 +3,10 @@
 /// through the reversal from ahead to astern (docs/stopping.md section 3). Pure functions
 /// of the time since "full astern", the revolutions and the engine's phase.
 
+#include <array>
 #include <string_view>
 
+#include "shipman/core/enum_names.hpp"
 #include "shipman/stopping/stopping_data.hpp"
 
 namespace shipman {
@@ -18,6 +20,16 @@ enum class EnginePhase {
   Starting,   ///< diesel: starting air astern, the restart delay
   Astern,     ///< diesel: running astern on fuel; turbine: astern steam fully open; revolutions: command at the astern rpm
 };
+/// The names of EnginePhase in the crash stop's CSV and results.json histories (name_of).
+template <>
+struct EnumNames<EnginePhase> {
+  static constexpr std::array<EnumName<EnginePhase>, 5> table{{{EnginePhase::Reversing, "reversing"},
+                                                               {EnginePhase::Coasting, "coasting"},
+                                                               {EnginePhase::Braking, "braking"},
+                                                               {EnginePhase::Starting, "starting"},
+                                                               {EnginePhase::Astern, "astern"}}};
+};
+/// name_of(phase).
 std::string_view engine_phase_name(EnginePhase phase);
 
 /// The approach condition, and the engine's rating the fractions of StoppingEngine refer to

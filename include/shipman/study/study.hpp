@@ -8,6 +8,7 @@
 /// Loading builds every case (its ship data, maneuvers and options) before anything
 /// runs, so a bad study file fails at once with every problem listed.
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -18,6 +19,7 @@
 #include <string_view>
 #include <vector>
 
+#include "shipman/core/enum_names.hpp"
 #include "shipman/model/ship.hpp"
 #include "shipman/prediction.hpp"
 
@@ -39,6 +41,16 @@ enum class CaseRole {
   Sample,   ///< Monte-Carlo: one random sample (indices 1..count)
   Base,     ///< no variations: the base ship as it is
 };
+/// The names of CaseRole in study.json, the summary CSV and the shard files (name_of, parse_name).
+template <>
+struct EnumNames<CaseRole> {
+  static constexpr std::array<EnumName<CaseRole>, 5> table{{{CaseRole::Named, "case"},
+                                                            {CaseRole::Grid, "grid"},
+                                                            {CaseRole::Nominal, "nominal"},
+                                                            {CaseRole::Sample, "sample"},
+                                                            {CaseRole::Base, "base"}}};
+};
+/// name_of(role), as a C string.
 const char* case_role_name(CaseRole role);
 
 /// One prediction of the study.
