@@ -1,3 +1,4 @@
+// The IMO criteria and their limits (docs/imo.md section 1).
 #include "shipman/analysis/imo.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// Linear stability on a straight course (docs/model.md section 7, the report's (9), (24), (25)).
 #include "shipman/analysis/stability.hpp"
 
 #include <cmath>

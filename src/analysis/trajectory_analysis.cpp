@@ -1,3 +1,6 @@
+// Measures from a trajectory: crossings and maxima located as docs/model.md section 5.3 says,
+// the turning, zig-zag and spiral measures of sections 9.1-9.3, the pull-out and reverse
+// spiral of docs/imo.md sections 2 and 3.
 #include "shipman/analysis/trajectory_analysis.hpp"
 
 #include <cmath>

@@ -2,7 +2,9 @@
 /// Bracketed roots for the engine's solvers (private): Boost.Math's TOMS 748 (Alefeld,
 /// Potra and Shi 1995, `boost::math::tools::toms748_solve`) with one tolerance and one
 /// bound on the work, so that every solver states the same precision and says the same
-/// way that it could not finish. The scans that find a bracket stay with each solver.
+/// way that it could not finish. The scans that find a bracket stay with each solver. Its
+/// users: the crossings of docs/model.md section 5.3, the approach revolutions n0 of
+/// docs/stopping.md section 3.
 
 #include <boost/math/tools/roots.hpp>
 #include <boost/math/tools/toms748_solve.hpp>

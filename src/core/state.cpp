@@ -1,3 +1,5 @@
+// The trajectory: the state between samples by cubic Hermite interpolation (docs/model.md
+// section 5.3).
 #include "shipman/core/state.hpp"
 
 #include <algorithm>

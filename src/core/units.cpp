@@ -1,3 +1,5 @@
+// Units and their names in files and messages (docs/model.md section 1, docs/ship-file.md
+// section 1).
 #include "shipman/core/units.hpp"
 
 #include <array>

@@ -1,3 +1,4 @@
+// Dormand-Prince 5(4) with dense output, by Boost.Odeint (docs/model.md section 5.2).
 #include "shipman/integrate/dopri5.hpp"
 
 #include <boost/numeric/odeint.hpp>

@@ -1,3 +1,5 @@
+// The 3-DOF manoeuvring model on the simulator: the hull model's rates (docs/model.md
+// section 4, docs/mmg.md section 3) and the checks of a failing run (docs/model.md section 5.4).
 #include "shipman/maneuver/dynamics.hpp"
 
 #include <algorithm>

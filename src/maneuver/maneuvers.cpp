@@ -1,3 +1,5 @@
+// The maneuvers as rudder-order programs: docs/model.md sections 9.1-9.3 (turning circle,
+// zig-zag, spiral), docs/imo.md sections 2 and 3 (pull-out, reverse spiral).
 #include "shipman/maneuver/maneuvers.hpp"
 
 #include <algorithm>

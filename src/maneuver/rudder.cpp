@@ -1,3 +1,5 @@
+// The steering gear: constant rate after the lag (docs/model.md section 8.1), the servo
+// (section 8.2).
 #include "shipman/maneuver/rudder.hpp"
 
 #include <cmath>

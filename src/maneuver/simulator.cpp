@@ -1,3 +1,5 @@
+// The simulator of the 3-DOF model (docs/model.md sections 5.1 and 5.2) and the divergence
+// diagnosis's comparison (section 5.4).
 #include "simulator_impl.hpp"
 
 namespace shipman {

@@ -2,7 +2,8 @@
 /// The definitions of BasicSimulator (shipman/maneuver/simulator.hpp), private to the library,
 /// for the source file that instantiates it for a model: src/maneuver/simulator.cpp for
 /// HullDynamics, src/stopping/crash_stop.cpp for the stop's model. Other code includes
-/// simulator.hpp only.
+/// simulator.hpp only. The integrators: run_classic docs/model.md section 5.1, run_adaptive
+/// section 5.2, run_fixed docs/stopping.md section 5.
 
 #include <algorithm>
 #include <cmath>

@@ -1,3 +1,4 @@
+// The four-quadrant propeller (docs/stopping.md section 2).
 #include "shipman/propulsion/four_quadrant.hpp"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// Reading the open-water curves between their points (docs/model.md section 6.5).
 #include "shipman/propulsion/open_water.hpp"
 
 #include <Eigen/Dense>

@@ -1,3 +1,5 @@
+// Thrust-polynomial propulsion: docs/propulsion-forms.md sections 1.1 and 1.2, docs/model.md
+// section 6.6.
 #include "shipman/propulsion/thrust_polynomial.hpp"
 
 #include <cmath>

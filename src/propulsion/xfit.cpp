@@ -1,3 +1,5 @@
+// The X coefficients from resistance and propeller data (docs/model.md sections 6.1-6.4, the
+// report's (20)-(23)).
 #include "shipman/propulsion/xfit.hpp"
 
 #include <Eigen/Dense>

@@ -1,3 +1,4 @@
+// The crash stop on the simulator (docs/stopping.md section 5).
 #include "shipman/stopping/crash_stop.hpp"
 
 #include <algorithm>

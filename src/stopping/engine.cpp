@@ -1,3 +1,5 @@
+// The engine through the reversal, and the shaft's approach and rating (docs/stopping.md
+// section 3).
 #include "shipman/stopping/engine.hpp"
 
 #include <algorithm>

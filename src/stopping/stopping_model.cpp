@@ -1,3 +1,5 @@
+// The ship down to zero speed (docs/stopping.md section 4), its propeller (section 2) and
+// its shaft (section 3).
 #include "shipman/stopping/stopping_model.hpp"
 
 #include <algorithm>

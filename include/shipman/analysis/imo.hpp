@@ -1,6 +1,7 @@
 #pragma once
 /// IMO Standards for Ship Manoeuvrability, Resolution MSC.137(76) (2002), with the
-/// explanatory notes MSC/Circ.1053; definitions in docs/imo.md. L is the length between
+/// explanatory notes MSC/Circ.1053; definitions in docs/imo.md section 1 (the stopping
+/// criterion 5.5: docs/stopping.md section 5). L is the length between
 /// perpendiculars [m] and V the approach (test) speed [m/s], as the resolution uses them.
 
 #include <array>

@@ -1,6 +1,8 @@
 #pragma once
 /// Maneuver measures from a recorded trajectory (never from the model, so the same code
-/// serves sea-trial data). Definitions: docs/maneuvers.md.
+/// serves sea-trial data). Definitions: docs/maneuvers.md; events between samples as
+/// docs/model.md section 5.3 locates them; the measures of docs/model.md sections 9.1-9.3 and
+/// docs/imo.md sections 1-3.
 
 #include <optional>
 #include <vector>

@@ -36,7 +36,8 @@ struct State {
   }
 };
 
-/// Earth-axis rates of the pose (psi, x0, y0) for body velocities u, v, r at heading psi.
+/// Earth-axis rates of the pose (psi, x0, y0) for body velocities u, v, r at heading psi
+/// (docs/model.md section 4, the report's (13)).
 inline std::array<double, 3> pose_rates(double u, double v, double r, double psi) {
   const double c = std::cos(psi), s = std::sin(psi);
   return {r, u * c - v * s, u * s + v * c};
@@ -97,7 +98,8 @@ class Trajectory {
   }
 
   /// State at time t by cubic Hermite interpolation between the enclosing samples
-  /// (third order, using the stored derivatives). t is clamped to the recorded range.
+  /// (third order, using the stored derivatives; docs/model.md section 5.3). t is clamped to
+  /// the recorded range.
   State at(double t) const;
   /// Rudder angle at t, interpolated linearly [rad].
   double rudder_at(double t) const;

@@ -3,7 +3,8 @@
 /// radians. Feet, knots, degrees, horsepower and rpm exist only at the edges (ship file,
 /// report, CLI) and are converted with the constants of this header, nowhere else.
 /// The report's own constants (1 kn = 1.6878 ft/s, 1 hp = 550 ft lb/s) agree with these
-/// exact definitions to 6e-6; see docs/conventions.md.
+/// exact definitions to 6e-6; see docs/conventions.md. The units of the model: docs/model.md
+/// section 1; of the ship file: docs/ship-file.md section 1.
 
 #include <array>
 #include <numbers>

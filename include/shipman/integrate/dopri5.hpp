@@ -1,6 +1,6 @@
 #pragma once
-/// Adaptive Dormand-Prince 5(4) with dense output (Boost.Odeint), behind a small
-/// interface that knows only x' = f(t, x). Odeint stays a private dependency.
+/// Adaptive Dormand-Prince 5(4) with dense output (Boost.Odeint; docs/model.md section 5.2),
+/// behind a small interface that knows only x' = f(t, x). Odeint stays a private dependency.
 
 #include <array>
 #include <cstddef>

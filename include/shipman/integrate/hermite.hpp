@@ -1,7 +1,8 @@
 #pragma once
 /// The cubic Hermite interpolant of a step (the fixed-step integrator's dense output): from the
 /// states and rates at both ends of a step of length h, the state at fraction s in [0, 1].
-/// Third-order accurate, as the events located on it need.
+/// Third-order accurate, as the events located on it need (docs/stopping.md section 5; the
+/// same interpolant as Trajectory::at, docs/model.md section 5.3).
 
 #include <array>
 #include <cstddef>

@@ -47,9 +47,10 @@ struct Instant {
   double rudder;     ///< [rad]
 };
 
-/// The 3-DOF manoeuvring model of the standard maneuvers (docs/model.md, docs/mmg.md): the
-/// state u, v, r, psi, x0, y0 driven by the rudder, no further columns, no modes. Its check is
-/// the divergence diagnosis of docs/maneuvers.md (where, why and the likely cause, in the
+/// The 3-DOF manoeuvring model of the standard maneuvers (docs/model.md section 4, docs/mmg.md
+/// section 3: its rates are the hull model's): the state u, v, r, psi, x0, y0 driven by the
+/// rudder, no further columns, no modes. Its check is the divergence diagnosis of
+/// docs/model.md section 5.4 and docs/maneuvers.md (where, why and the likely cause, in the
 /// words of the ship's model). `model` must outlive it.
 class HullDynamics {
  public:

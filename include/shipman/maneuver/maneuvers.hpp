@@ -1,5 +1,6 @@
 #pragma once
-/// The standard maneuvers (docs/model.md section 9) as rudder-order programs run on the
+/// The standard maneuvers (docs/model.md sections 9.1-9.3; the pull-out and the reverse spiral
+/// of docs/imo.md sections 2 and 3) as rudder-order programs run on the
 /// simulator. Each returns the recorded trajectory and how the run ended; the measures
 /// (advance, overshoot ...) are computed from the trajectory by shipman/analysis.
 

@@ -1,5 +1,5 @@
 #pragma once
-/// The steering gear's response to rudder orders (docs/model.md section 8): after a time lag
+/// The steering gear's response to rudder orders (docs/model.md sections 8.1 and 8.2): after a time lag
 /// the rudder moves at constant rate to the ordered angle and stays there; or, for the
 /// servo model, moves at the rate limit until within rate*T of the order and then
 /// approaches it exponentially with time constant T (the closed-form solution of

@@ -33,7 +33,8 @@ struct EnumNames<Outcome> {
 /// name_of(outcome), as a C string.
 const char* outcome_name(Outcome outcome);
 
-/// Why a run diverged, without its time or state: runs that diverge alike share it.
+/// Why a run diverged, without its time or state: runs that diverge alike share it
+/// (docs/model.md section 5.4).
 struct DivergenceCause {
   std::string what;     ///< "the state became non-finite (the motion blew up)", "the drift angle exceeded 45 deg" ...
   char equation = 'N';  ///< the force or moment that drove it: 'X', 'Y' or 'N'

@@ -9,7 +9,7 @@
 /// history (replay_rudder), bypassing the gear; a controller orders the rudder from the state
 /// between runs (order_rudder). Three integrators: the 1965 classic step, Dormand-Prince 5(4)
 /// with dense output and located events, and fixed-step Runge-Kutta 4 whose steps are cut where
-/// the model's mode changes.
+/// the model's mode changes: docs/model.md sections 5.1 and 5.2, docs/stopping.md section 5.
 
 #include <array>
 #include <functional>

@@ -1,5 +1,5 @@
 #pragma once
-/// Interpolation of tabulated open-water propeller curves KT(J), KQ(J).
+/// Interpolation of tabulated open-water propeller curves KT(J), KQ(J) (docs/model.md section 6.5).
 
 #include <string_view>
 #include <vector>

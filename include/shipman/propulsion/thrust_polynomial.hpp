@@ -1,6 +1,8 @@
 #pragma once
 /// Propulsion as a thrust polynomial in the ship speed u and the propeller revolutions n,
-/// with a resistance law, and the revolutions as an input of the maneuver (docs/propulsion-forms.md).
+/// with a resistance law, and the revolutions as an input of the maneuver (docs/propulsion-forms.md
+/// sections 1.1 and 1.2, docs/model.md section 6.6). The crash stop's continuation of the
+/// polynomial to n < 0 and u < 0 (docs/stopping.md section 2) is StoppingModel's.
 ///
 /// The form of Abkowitz (1980), "Measurement of hydrodynamic characteristics from ship
 /// maneuvering trials by system identification", Trans. SNAME 88, 283-318, for the Esso

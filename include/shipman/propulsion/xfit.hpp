@@ -1,5 +1,5 @@
 #pragma once
-/// X coefficients from resistance and propeller data: docs/model.md section 6, the report's
+/// X coefficients from resistance and propeller data: docs/model.md sections 6.1-6.4, the report's
 /// equations (20)-(23) and its page 2.
 
 #include <string>

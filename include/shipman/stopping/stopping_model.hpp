@@ -2,7 +2,8 @@
 /// The ship in a crash stop (docs/stopping.md section 4): the hull model's sway and yaw
 /// blended into a low-speed model as the speed falls, a surge equation that holds to zero
 /// speed and astern, the four-quadrant propeller and the shaft. Valid for both hull models:
-/// it reads the HullModel through its accelerations and linear derivatives only.
+/// it reads the HullModel through its accelerations and linear derivatives only. The
+/// propeller: docs/stopping.md section 2; the shaft: section 3.
 ///
 /// State: u, v, r, psi, x0, y0 (as the manoeuvring state, docs/conventions.md), n the
 /// shaft revolutions [rev/s], s the distance run along the track [m].
