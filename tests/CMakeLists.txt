@@ -316,6 +316,8 @@ add_test(NAME repo.include_graph COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/rep
 # No source file under src/, include/, apps/ or python/ over 600 lines (issue 22); it prints
 # the offenders.
 add_test(NAME repo.file_lengths COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/repo/file_lengths.py ${PROJECT_SOURCE_DIR})
+# Every "docs/FILE.md section N" in src/, include/, apps/ and python/ names a heading of FILE.md (issue 22).
+add_test(NAME repo.doc_citations COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/repo/doc_citations.py ${PROJECT_SOURCE_DIR})
 
 # The Python module (issue 15, docs/python.md): pytest, against the module built in the tree
 # and the CLI, whose results it must equal.
