@@ -43,12 +43,6 @@ State Trajectory::at(double t) const {
   return State::from(out);
 }
 
-std::optional<std::size_t> Trajectory::column_index(std::string_view key) const {
-  for (std::size_t c = 0; c < columns_.size(); ++c)
-    if (columns_[c].key == key) return c;
-  return std::nullopt;
-}
-
 double Trajectory::rudder_at(double t) const {
   if (samples_.size() == 1 || t <= samples_.front().t) return samples_.front().rudder;
   if (t >= samples_.back().t) return samples_.back().rudder;

@@ -6,7 +6,6 @@
 #include <cassert>
 #include <cmath>
 #include <cstddef>
-#include <optional>
 #include <span>
 #include <string_view>
 #include <vector>
@@ -71,8 +70,6 @@ class Trajectory {
     columns_ = columns;
   }
   std::span<const TrajectoryColumn> columns() const { return columns_; }
-  /// The index of the column named `key`, if the trajectory has it.
-  std::optional<std::size_t> column_index(std::string_view key) const;
   /// Appends a sample; `extra` holds one value per column, at least columns().size() (nothing
   /// when there are none).
   void push(const Sample& s, std::span<const double> extra = {}) {
