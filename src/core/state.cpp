@@ -1,3 +1,5 @@
+// The trajectory: the state between samples by cubic Hermite interpolation (docs/model.md
+// section 5.3).
 #include "shipman/core/state.hpp"
 
 #include <algorithm>
@@ -39,12 +41,6 @@ State Trajectory::at(double t) const {
   for (std::size_t k = 0; k < kStateSize; ++k)
     out[k] = h00 * xa[k] + h10 * h * a.xdot[k] + h01 * xb[k] + h11 * h * b.xdot[k];
   return State::from(out);
-}
-
-std::optional<std::size_t> Trajectory::column_index(std::string_view key) const {
-  for (std::size_t c = 0; c < columns_.size(); ++c)
-    if (columns_[c].key == key) return c;
-  return std::nullopt;
 }
 
 double Trajectory::rudder_at(double t) const {

@@ -1,3 +1,5 @@
+// The simulator of the 3-DOF model (docs/model.md sections 5.1 and 5.2) and the divergence
+// diagnosis's comparison (section 5.4).
 #include "simulator_impl.hpp"
 
 namespace shipman {
@@ -15,14 +17,7 @@ bool DivergenceCause::same_as(const DivergenceCause& o) const {
   return true;
 }
 
-const char* outcome_name(Outcome outcome) {
-  switch (outcome) {
-    case Outcome::Completed: return "completed";
-    case Outcome::TimeLimited: return "time_limit";
-    case Outcome::Failed: return "failed";
-  }
-  return "failed";
-}
+const char* outcome_name(Outcome outcome) { return name_of(outcome).data(); }  // a literal: NUL-terminated
 
 template class BasicSimulator<HullDynamics>;
 

@@ -6,7 +6,6 @@
 #include <cassert>
 #include <cmath>
 #include <cstddef>
-#include <optional>
 #include <span>
 #include <string_view>
 #include <vector>
@@ -36,7 +35,8 @@ struct State {
   }
 };
 
-/// Earth-axis rates of the pose (psi, x0, y0) for body velocities u, v, r at heading psi.
+/// Earth-axis rates of the pose (psi, x0, y0) for body velocities u, v, r at heading psi
+/// (docs/model.md section 4, the report's (13)).
 inline std::array<double, 3> pose_rates(double u, double v, double r, double psi) {
   const double c = std::cos(psi), s = std::sin(psi);
   return {r, u * c - v * s, u * s + v * c};
@@ -70,8 +70,6 @@ class Trajectory {
     columns_ = columns;
   }
   std::span<const TrajectoryColumn> columns() const { return columns_; }
-  /// The index of the column named `key`, if the trajectory has it.
-  std::optional<std::size_t> column_index(std::string_view key) const;
   /// Appends a sample; `extra` holds one value per column, at least columns().size() (nothing
   /// when there are none).
   void push(const Sample& s, std::span<const double> extra = {}) {
@@ -97,7 +95,8 @@ class Trajectory {
   }
 
   /// State at time t by cubic Hermite interpolation between the enclosing samples
-  /// (third order, using the stored derivatives). t is clamped to the recorded range.
+  /// (third order, using the stored derivatives; docs/model.md section 5.3). t is clamped to
+  /// the recorded range.
   State at(double t) const;
   /// Rudder angle at t, interpolated linearly [rad].
   double rudder_at(double t) const;

@@ -1,6 +1,8 @@
 #pragma once
 /// Propulsion as a thrust polynomial in the ship speed u and the propeller revolutions n,
-/// with a resistance law, and the revolutions as an input of the maneuver (docs/propulsion-forms.md).
+/// with a resistance law, and the revolutions as an input of the maneuver (docs/propulsion-forms.md
+/// sections 1.1 and 1.2, docs/model.md section 6.6). The crash stop's continuation of the
+/// polynomial to n < 0 and u < 0 (docs/stopping.md section 2) is StoppingModel's.
 ///
 /// The form of Abkowitz (1980), "Measurement of hydrodynamic characteristics from ship
 /// maneuvering trials by system identification", Trans. SNAME 88, 283-318, for the Esso
@@ -27,10 +29,12 @@
 /// (k0 = c L^4 / (2 N_p (1 - t) D^4) ...); degree 3 and more in J is not, and needs n > 0.
 /// Every function here is pure; SI throughout (n in rev/s).
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "shipman/core/enum_names.hpp"
 #include "shipman/core/errors.hpp"
 
 namespace shipman {
@@ -80,6 +84,14 @@ enum class RevolutionsLawKind {
   Constant,        ///< n = n0
   TorqueExponent,  ///< Q(u, n) / Q0 = (n / n0)^TYPE (the 1965 report's power-plant law)
   ConstantPower,   ///< Q n = Q0 n0 (TYPE = -1)
+};
+/// The names of RevolutionsLawKind: the ship file's propulsion.revolutions_law (name_of, parse_name).
+template <>
+struct EnumNames<RevolutionsLawKind> {
+  static constexpr std::array<EnumName<RevolutionsLawKind>, 3> table{
+      {{RevolutionsLawKind::Constant, "constant"},
+       {RevolutionsLawKind::TorqueExponent, "torque_exponent"},
+       {RevolutionsLawKind::ConstantPower, "constant_power"}}};
 };
 
 struct RevolutionsLaw {
