@@ -8,7 +8,7 @@ BUILD_DIR=${BUILD_DIR:-build}
 packages=(g++ ccache cmake ninja-build pkg-config libtomlplusplus-dev libcli11-dev libfmt-dev
           nlohmann-json3-dev nettle-dev libeigen3-dev libboost-dev libgtest-dev libbenchmark-dev python3
           pybind11-dev python3-dev python3-numpy python3-scipy python3-pandas python3-matplotlib python3-pytest
-          python3-setuptools python3-wheel python3-pip python3-venv
+          python3-setuptools python3-wheel python3-pip python3-venv python3-distributed
           python3-nbclient python3-nbformat python3-ipykernel
           libplplot-dev plplot-driver-cairo chromium fonts-dejavu-core poppler-utils)
 missing=()
