@@ -24,9 +24,11 @@ MAX_SHARDS = 1000000
 class StudyResult:
     """A study's results: ``summary`` (pandas DataFrame of summary.csv: index, name, role,
     status, message, each input varied with its unit in the name, each key parameter;
-    docs/study.md section 6), ``statistics`` (Monte-Carlo: statistics.csv as a DataFrame,
-    else None), ``report`` (report.txt), ``to_dict()`` (study.json), ``predictions``
-    (each case's Prediction when run with keep_predictions=True)."""
+    docs/study.md section 6) and ``summary_csv`` (its text, the file ``shipman study``
+    writes), ``statistics`` (Monte-Carlo: statistics.csv as a DataFrame, else None) and
+    ``statistics_csv`` (its text; only the header when not a Monte-Carlo), ``report``
+    (report.txt), ``to_dict()`` (study.json), ``predictions`` (each case's Prediction when
+    run with keep_predictions=True)."""
 
     def __init__(self, core):
         self._core = core
@@ -36,7 +38,7 @@ class StudyResult:
         self.summary_csv = core.summary_csv()
         self.summary = _pandas().read_csv(io.StringIO(self.summary_csv), keep_default_na=False,
                                           na_values=[""])
-        statistics = core.statistics_csv()
+        self.statistics_csv = statistics = core.statistics_csv()
         self.statistics = (_pandas().read_csv(io.StringIO(statistics))
                            if statistics.count("\n") > 1 else None)
         self.report = core.report()
@@ -148,7 +150,7 @@ def _run_on_client(client, source, jobs, shards, keep_predictions) -> StudyResul
     from distributed import as_completed
     if keep_predictions:
         raise ValueError("keep_predictions=True is not available with client=: the predictions stay in the workers")
-    jobs = 1 if jobs is None else _whole(jobs, "jobs (threads per shard)", 1, 1024)
+    jobs = 1 if jobs is None else _whole(jobs, "jobs (threads per shard)", 1, 4096)
     if shards is None:
         shards = sum(client.nthreads().values())
         if shards == 0:

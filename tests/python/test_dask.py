@@ -79,7 +79,7 @@ def same(a, b):
     assert a.summary_csv == b.summary_csv
     assert a.report == b.report
     assert (a.statistics is None) == (b.statistics is None)
-    assert a._core.statistics_csv() == b._core.statistics_csv()
+    assert a.statistics_csv == b.statistics_csv
     assert (a.title, a.kind, a.warnings) == (b.title, b.kind, b.warnings)
 
 
@@ -96,7 +96,7 @@ def test_shards_on_worker_processes_equal_a_single_run(single, study_file, proce
     # ... and the CLI's single run.
     run_cli("study", study_file, "-o", tmp_path / "cli", "--no-plots", "-q", "--jobs", "1", expect=4)  # 4: invalid cases
     assert ours.summary_csv == (tmp_path / "cli" / "summary.csv").read_text()
-    assert ours._core.statistics_csv() == (tmp_path / "cli" / "statistics.csv").read_text()
+    assert ours.statistics_csv == (tmp_path / "cli" / "statistics.csv").read_text()
     assert ours.report == (tmp_path / "cli" / "report.txt").read_text()
 
 
