@@ -177,8 +177,7 @@ def _run_on_client(client, source, jobs, shards, keep_predictions) -> StudyResul
             if i == 0:
                 warnings = d["warnings"]
             source_name = f"shard {i}/{shards}"
-            pieces[i] = (source_name, _shipman.study_shard_from_json(zlib.decompress(d["study_json"]).decode(),
-                                                                     source_name))
+            pieces[i] = (source_name, _shipman.study_shard_from_json(zlib.decompress(d["study_json"]), source_name))
     finally:
         for f in futures:
             f.release()

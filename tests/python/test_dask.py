@@ -152,6 +152,21 @@ def test_bad_clients_and_arguments_are_refused(study_file, processes):
         shipman.run_study(study_file, client=processes, keep_predictions=True)
 
 
+def test_a_worker_of_another_version_and_a_cluster_without_workers_are_refused(study_file, threads, monkeypatch):
+    real = shipman._study._run_shard
+
+    def older(*args):
+        return {**real(*args), "version": "0.0.1"}
+
+    monkeypatch.setattr(shipman._study, "_run_shard", older)  # the threads' worker runs this process's module
+    with pytest.raises(RuntimeError, match=f"a worker with shipman 0.0.1, this process has {shipman.__version__}"):
+        shipman.run_study(study_file, client=threads, shards=2)
+    monkeypatch.undo()
+    with LocalCluster(n_workers=0, processes=False, dashboard_address=":0") as empty, Client(empty) as client:
+        with pytest.raises(ValueError, match="no workers yet: start them, or give shards="):
+            shipman.run_study(study_file, client=client)
+
+
 def test_the_binding_refuses_a_bad_shard_and_an_incomplete_merge(study_file):
     with pytest.raises(ValueError, match="0 <= I < N"):
         shipman._shipman.run_study_file(str(study_file), 1, False, 2, 2)
