@@ -326,9 +326,11 @@ if(SHIPMAN_PYTHON_MODULE)
       "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg;SHIPMAN_EXE=$<TARGET_FILE:shipman_cli>;SHIPMAN_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
   endforeach()
   # A study on a dask LocalCluster (issue 23 item 7): its shards merged equal a single run.
+  # Skipped (pytest's exit 5, its reason printed) only where dask.distributed is not importable;
+  # setup.sh installs it.
   add_test(NAME python.dask
            COMMAND ${Python_EXECUTABLE} -m pytest -q -rs -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python/test_dask.py)
-  set_tests_properties(python.dask PROPERTIES TIMEOUT 300 ENVIRONMENT
+  set_tests_properties(python.dask PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 5 ENVIRONMENT
     "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg;SHIPMAN_EXE=$<TARGET_FILE:shipman_cli>;SHIPMAN_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
   # The README's `pip install .` route in a temporary venv (tests/package/pip_install.sh).
   add_test(NAME package.pip_install
