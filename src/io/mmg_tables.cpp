@@ -1,3 +1,5 @@
+// The ship file's [mmg] tables (docs/ship-file.md section 6); Fujii's f_alpha from the rudder's
+// aspect ratio (docs/mmg.md section 6).
 #include "io/mmg_tables.hpp"
 
 #include <fmt/format.h>

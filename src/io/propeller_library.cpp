@@ -1,3 +1,5 @@
+// The bundled four-quadrant series (docs/stopping.md section 2) and Hoerner's cross-flow drag
+// (docs/stopping.md section 4).
 #include "shipman/io/propeller_library.hpp"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// The Abkowitz model's part of the ship file (docs/ship-file.md sections 3-5): its keys of
+// The Abkowitz model's part of the ship file (docs/ship-file.md sections 2-4): its keys of
 // [model], the [propeller] table and its own tables, [coefficients], [propulsion] with the
 // X fit's tables, and [rudder] (io/ship_reader.hpp).
 

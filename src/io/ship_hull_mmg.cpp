@@ -44,7 +44,7 @@ StopFromHull stop_from_hull(const Reader& r, const MmgParameters& m) {
   h.water_density = m.water_density;
   h.mean_draft = m.draft;
   h.pitch_ratio_missing = "missing; expected the propeller's P/D (at 0.7 R), a number";
-  // R = 1/2 rho L d U^2 R'_0 (docs/mmg.md section 3), at the approach speed: the stop's
+  // R = 1/2 rho L d U^2 R'_0 (docs/mmg.md section 4), at the approach speed: the stop's
   // R(u) scales it with u^2.
   const double k = 0.5 * m.water_density * ship.particulars.length_between_perpendiculars * m.draft * m.hull.R0;
   h.resistance_speeds = {ship.approach_speed};

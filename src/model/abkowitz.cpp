@@ -1,3 +1,5 @@
+// The Abkowitz model: the prime system (docs/model.md section 2), the equations of motion
+// and their mass matrix (sections 3, 3.1, 3.3), the accelerations (section 4).
 #include "shipman/model/abkowitz.hpp"
 
 #include "shipman/model/force_terms.hpp"

@@ -1,3 +1,4 @@
+// The coefficient set and its identifiers (docs/model.md sections 3.2 and 3.3).
 #include "shipman/model/coefficients.hpp"
 
 #include <algorithm>

@@ -1,3 +1,5 @@
+// The forces term by term and their plausibility, for the divergence diagnosis
+// (docs/model.md section 5.4).
 #include "shipman/model/force_terms.hpp"
 
 #include <algorithm>

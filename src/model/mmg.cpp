@@ -1,4 +1,4 @@
-// The MMG standard method (docs/mmg.md): equation numbers are those of Yasukawa & Yoshimura
+// The MMG standard method (docs/mmg.md sections 2-8): equation numbers are those of Yasukawa & Yoshimura
 // (2015), J. Mar. Sci. Technol. 20:37-52, as the open transcriptions cite them (docs/mmg.md).
 
 #include "shipman/model/mmg.hpp"

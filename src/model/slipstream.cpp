@@ -1,3 +1,5 @@
+// The rudder in the propeller slipstream (docs/model.md section 3.5, docs/propulsion-forms.md
+// section 2): inflow speed, race area and effective angle.
 #include "shipman/model/slipstream.hpp"
 
 #include <algorithm>

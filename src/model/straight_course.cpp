@@ -1,3 +1,5 @@
+// The straight course and the linear derivatives (docs/model.md sections 7 and 8.3): the
+// neutral rudder, the straight-course equilibrium, the derivatives by central differences.
 #include "shipman/model/straight_course.hpp"
 
 #include <boost/math/tools/roots.hpp>

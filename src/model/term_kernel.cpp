@@ -1,3 +1,5 @@
+// The right-hand side term by term (docs/model.md sections 3.2 and 3.3): the 1965 terms dense,
+// any other sparse.
 #include "shipman/model/term_kernel.hpp"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// The Abkowitz model's checks (docs/model.md sections 3-4, docs/ship-file.md sections 3-5,
+// The Abkowitz model's checks (docs/model.md sections 3-4, docs/ship-file.md sections 2-4,
 // docs/propulsion-forms.md): the mass matrix, the coefficients, the X fit's data, the forms.
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-// The MMG model's checks (docs/mmg.md sections 2-5): the ranges in which the paper's
+// The MMG model's checks (docs/mmg.md sections 2-6): the ranges in which the paper's
 // equations mean something.
 #include <algorithm>
 #include <cmath>

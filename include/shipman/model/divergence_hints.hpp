@@ -1,6 +1,6 @@
 #pragma once
 /// What a hull model tells the divergence diagnosis (maneuver/hull_dynamics.cpp,
-/// docs/model.md section 9): where in its variables a run went wrong, which of its terms
+/// docs/model.md section 5.4): where in its variables a run went wrong, which of its terms
 /// drove it, and which of its inputs are likely to blame, in its own words.
 
 #include "shipman/model/coefficients.hpp"

@@ -3,7 +3,7 @@
 /// alternative is a model's plain data with `kType`, the name the ship file gives it. A
 /// model's behaviour is found from its data's type, by overloads in its own files (the
 /// factory make_model, the validator, the ship-file reader, the report pages), so that
-/// adding a model is its own files plus its line here (docs/architecture.md section 5).
+/// adding a model is its own files plus its line here (docs/architecture.md section 4.1).
 
 #include <array>
 #include <string_view>
