@@ -144,6 +144,7 @@ set(SHIPMAN_ENGINE_SOURCES
   src/study/study_summary.cpp
   src/study/study_report.cpp
   src/study/study_json.cpp
+  src/study/study_shards.cpp
   src/study/study_text.cpp
 )
 set(SHIPMAN_PLOTS_SOURCES

@@ -261,6 +261,10 @@ target_compile_definitions(shipman_study_tests PRIVATE
   SHIPMAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SHIPMAN_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden/data")
 gtest_discover_tests(shipman_study_tests DISCOVERY_TIMEOUT 60)
+# merge reads shards as untrusted input (issue 24 item 4: D11, N11)
+add_executable(shipman_merge_tests study/test_merge.cpp)
+target_link_libraries(shipman_merge_tests PRIVATE shipman::engine GTest::gtest_main shipman_warnings)
+gtest_discover_tests(shipman_merge_tests DISCOVERY_TIMEOUT 60)
 add_executable(shipman_study_plot_tests study/test_study_plots.cpp)
 target_link_libraries(shipman_study_plot_tests PRIVATE shipman::plots GTest::gtest_main shipman_warnings)
 target_compile_definitions(shipman_study_plot_tests PRIVATE SHIPMAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -302,6 +306,9 @@ add_test(NAME cli.study.jobs_shards_merge
 add_test(NAME cli.study.mmg_jobs_shards_merge
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study/cli_study.sh ${SHIPMAN_EXE} ${CMAKE_CURRENT_SOURCE_DIR}/study/small_mmg_monte_carlo.toml
                  mmg.hull.N_r)
+# Forged shards (issue 24 item 4: D11, N11): refused, naming the shard file and the case.
+add_test(NAME cli.study.merge_forged_shards
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study/merge_forged.sh ${SHIPMAN_EXE} ${CMAKE_CURRENT_SOURCE_DIR}/study/small_monte_carlo.toml)
 
 # Plots and HTML report (issue 3)
 add_subdirectory(report)

@@ -335,19 +335,14 @@ int StudyCommands::run_merge() const {
   const std::vector<std::string> formats = no_plots_ ? std::vector<std::string>{}
                                            : plots_.empty() ? std::vector<std::string>{"svg", "png", "pdf"}
                                                             : split_formats(plots_);
+  // OUT is replaced whole: never a shard directory, inside one (N11) or holding one.
+  check_merge_output(merge_dirs_, merge_output_);
   std::vector<std::pair<std::string, StudyResults>> shards;
   std::size_t without_histories = 0;  // said once, for all the shards
   for (const auto& dir : merge_dirs_) {
+    // A shard is untrusted input: only files inside DIR, bounded (docs/bad-input.md).
+    StudyResults shard = read_study_shard(dir);
     const std::string path = (std::filesystem::path(dir) / "study.json").string();
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError({{path, 0, "", "cannot open (is this the output directory of `shipman study`?)"}});
-    nlohmann::ordered_json j;
-    try {
-      j = nlohmann::ordered_json::parse(in);
-    } catch (const nlohmann::json::exception& e) {
-      throw InputError({{path, 0, "", std::string("not valid JSON: ") + e.what()}});
-    }
-    StudyResults shard = study_results_from_json(j, path);
     // The overlays are drawn from each case's results.json, as a single run draws them.
     if (!formats.empty()) without_histories += read_case_overlays(shard, dir);
     // Each case's results.json stays in its shard: name it relative to the merged output.
@@ -359,12 +354,6 @@ int StudyCommands::run_merge() const {
     shards.emplace_back(path, std::move(shard));
   }
   const StudyResults merged = merge_study_results(shards);
-  std::error_code ec;
-  for (const auto& dir : merge_dirs_)
-    if (std::filesystem::equivalent(dir, merge_output_, ec))
-      throw OutputError(fmt::format("cannot write {}: it is one of the shard directories being merged; the merged set "
-                                    "replaces its output directory whole, so give another one",
-                                    merge_output_));
   OutputDirectory out(merge_output_, "merge");  // one set, replacing OUT whole (docs/faults.md)
   std::vector<std::filesystem::path> written;
   StudyPlots plots = staged(out, [&] {

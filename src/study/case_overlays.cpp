@@ -9,6 +9,7 @@
 #include "shipman/core/units.hpp"
 #include "shipman/io/names.hpp"
 #include "shipman/study/results.hpp"
+#include "study_shards.hpp"
 
 namespace shipman {
 namespace {
@@ -205,12 +206,14 @@ std::size_t read_case_overlays(StudyResults& results, const std::filesystem::pat
   std::size_t without = 0;
   for (CaseResult& c : results.cases) {
     if (c.results_file.empty() || c.status == "invalid") continue;
-    const std::filesystem::path path = dir / c.results_file;
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError({{path.string(), 0, "", "cannot open (study.json names it: the shard's cases/ must stay beside it)"}});
+    // Only a regular file inside the shard, of bounded size and depth (docs/bad-input.md).
+    const std::filesystem::path path =
+        study_shards::checked_file(dir, c.results_file, fmt::format("study.json (case {} \"{}\")", c.index, c.name));
+    const std::string text = study_shards::read_bounded(path, study_shards::kMaxResultsJsonBytes);
+    study_shards::check_json_depth(text, path.string());
     ordered_json j;
     try {
-      j = ordered_json::parse(in);
+      j = ordered_json::parse(text);
     } catch (const nlohmann::json::exception& e) {
       throw InputError({{path.string(), 0, "", std::string("not valid JSON: ") + e.what()}});
     }

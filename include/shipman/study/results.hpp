@@ -165,8 +165,28 @@ nlohmann::ordered_json study_json(const StudyResults& results);
 /// Reads study.json back. Throws InputError naming `source` when it is not one.
 StudyResults study_results_from_json(const nlohmann::ordered_json& json, const std::string& source);
 
+/// Reads the study.json of the shard directory `dir` (the output of `shipman study
+/// --shard`) as untrusted input (docs/bad-input.md, "Shards and merge"): study.json and
+/// every results.json it names must be regular files inside `dir` once every symlink is
+/// resolved, study.json at most 1 GiB and nested at most 64 deep; then as
+/// parse_study_json. Throws InputError naming the file, the case and what is wrong.
+StudyResults read_study_shard(const std::filesystem::path& dir);
+/// study.json's text, checked: its nesting depth, then study_results_from_json, which
+/// bounds every count and string, refuses case indices the study does not have (not a
+/// whole number, >= total_cases, not of the shard), names and roles that are not those of
+/// the study's case of that index (as far as study.json shows: a Monte-Carlo study's
+/// nominal case and samples), and a results_file other than where `shipman study` writes
+/// the case. Throws InputError naming `source`.
+StudyResults parse_study_json(const std::string& text, const std::string& source);
+/// Throws OutputError when the merge's output directory `out` is one of the shard
+/// directories `dirs`, lies inside one (N11) or holds one, symlinks resolved: OUT is
+/// replaced whole.
+void check_merge_output(const std::vector<std::string>& dirs, const std::filesystem::path& out);
+
 /// Combines the results of shards of one study. Throws InputError when they are of
-/// different studies (fingerprints differ), a case appears twice, or cases are missing.
+/// different studies (fingerprints, kinds or sample counts differ), a case appears twice,
+/// two cases have one name, the cases of a Monte-Carlo point have different point names,
+/// or cases are missing.
 StudyResults merge_study_results(const std::vector<std::pair<std::string, StudyResults>>& shards);
 
 /// Writes study.json, and when the results are complete summary.csv, report.txt and (for
