@@ -87,7 +87,7 @@ void check_json_depth(const std::string& text, const std::string& source) {
     } else if (c == '[' || c == '{') {
       if (++depth > kMaxJsonDepth)
         throw InputError({{source, 0, "",
-                           fmt::format("arrays and objects nested more than {} deep (at byte {}); shipman writes at most 8",
+                           fmt::format("arrays and objects nested more than {} deep (at byte {}); shipman writes at most 5",
                                        kMaxJsonDepth, i)}});
     } else if (c == ']' || c == '}') {
       --depth;
