@@ -339,12 +339,14 @@ int StudyCommands::run_merge() const {
   check_merge_output(merge_dirs_, merge_output_);
   std::vector<std::pair<std::string, StudyResults>> shards;
   std::size_t without_histories = 0;  // said once, for all the shards
+  // The overlays keep what they read of the cases' results.json: half the memory limit.
+  std::uintmax_t overlay_bytes = static_cast<std::uintmax_t>(memory_limit_bytes() / 2);
   for (const auto& dir : merge_dirs_) {
     // A shard is untrusted input: only files inside DIR, bounded (docs/bad-input.md).
     StudyResults shard = read_study_shard(dir);
     const std::string path = (std::filesystem::path(dir) / "study.json").string();
     // The overlays are drawn from each case's results.json, as a single run draws them.
-    if (!formats.empty()) without_histories += read_case_overlays(shard, dir);
+    if (!formats.empty()) without_histories += read_case_overlays(shard, dir, &overlay_bytes);
     // Each case's results.json stays in its shard: name it relative to the merged output.
     std::error_code ec;
     const auto to_shard = std::filesystem::proximate(std::filesystem::absolute(dir), std::filesystem::absolute(merge_output_), ec);

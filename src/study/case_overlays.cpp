@@ -201,7 +201,7 @@ CaseOverlay case_overlay_from_results_json(const ordered_json& j, DisplayUnits d
   return out;
 }
 
-std::size_t read_case_overlays(StudyResults& results, const std::filesystem::path& dir) {
+std::size_t read_case_overlays(StudyResults& results, const std::filesystem::path& dir, std::uintmax_t* budget) {
   if (results.total_cases > results.overlay_limit) return 0;
   std::size_t without = 0;
   for (CaseResult& c : results.cases) {
@@ -210,6 +210,14 @@ std::size_t read_case_overlays(StudyResults& results, const std::filesystem::pat
     const std::filesystem::path path =
         study_shards::checked_file(dir, c.results_file, fmt::format("study.json (case {} \"{}\")", c.index, c.name));
     const std::string text = study_shards::read_bounded(path, study_shards::kMaxResultsJsonBytes);
+    // The overlays are kept for the plots (about the text's size): bounded over the merge.
+    if (budget && text.size() > *budget)
+      throw InputError({{path.string(), 0, "",
+                         fmt::format("the overlays of case {} \"{}\" would take the cases' results.json read for the "
+                                     "plots past the bound of this merge (half SHIPMAN_MEMORY_LIMIT_GB); draw fewer "
+                                     "overlays ([output] overlay_limit) or merge with --no-plots",
+                                     c.index, c.name)}});
+    if (budget) *budget -= text.size();
     study_shards::check_json_depth(text, path.string());
     ordered_json j;
     try {

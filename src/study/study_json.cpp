@@ -301,7 +301,7 @@ StudyResults merge_study_results(const std::vector<std::pair<std::string, StudyR
   std::map<std::size_t, std::pair<std::string, std::size_t>> points;  // Monte-Carlo point -> its cases' "POINT: ", an index
   for (const auto& [source, s] : shards) {
     if (s.fingerprint != first.fingerprint || s.total_cases != first.total_cases || s.kind != first.kind ||
-        s.sample_count != first.sample_count)
+        s.sample_count != first.sample_count || s.overlay_limit != first.overlay_limit)
       add({source, 0, "fingerprint",
                           fmt::format("not the same study as {} (study \"{}\", fingerprint {}, {} cases; there \"{}\", {}, {} cases): "
                                       "shards must come from the same study file and base ship file",

@@ -95,6 +95,9 @@ refused 3 "it is one of the shard directories" "$dir/s0" "$dir/s1" "$dir/s2" -o 
 mkdir "$dir/all" && mv "$dir/s2" "$dir/all/s2"
 refused 3 "it holds the shard directory" "$dir/s0" "$dir/s1" "$dir/all/s2" -o "$dir/all" --no-plots -q
 mv "$dir/all/s2" "$dir/s2"
+# The overlays' results.json are read within half SHIPMAN_MEMORY_LIMIT_GB (here 500 bytes).
+SHIPMAN_MEMORY_LIMIT_GB=0.000001 refused 1 "results.json: the overlays of case 0 \"nominal\" would take the cases' results.json read for the plots past the bound" \
+  "$dir/s0" "$dir/s1" "$dir/s2" -o "$dir/out" --plots svg -q
 # A merged study.json names files of other directories: not a shard.
 "$exe" merge "$dir/s0" "$dir/s1" "$dir/s2" -o "$dir/merged" --no-plots -q || fail "the genuine shards did not merge: exit $?"
 "$exe" merge "$dir/s0" "$dir/s1" "$dir/s2" -o "$dir/merged2" --plots svg -q || fail "the genuine shards did not merge with plots"

@@ -7,6 +7,7 @@
 /// a single run byte for byte.
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -219,8 +220,10 @@ CaseOverlay case_overlay_from_results_json(const nlohmann::ordered_json& results
 /// case_overlay_from_results_json), so that write_study_plots draws the overlays of a
 /// merge as those of a single run. Returns how many cases had no histories (their
 /// turning circles and zig-zags cannot be drawn). Throws InputError when a file cannot
-/// be read.
-std::size_t read_case_overlays(StudyResults& results, const std::filesystem::path& dir);
+/// be read, or lies outside `dir` (docs/bad-input.md, "Shards and merge"), or when the
+/// files read would pass `*budget` bytes (when given; decreased by each file's size).
+std::size_t read_case_overlays(StudyResults& results, const std::filesystem::path& dir,
+                               std::uintmax_t* budget = nullptr);
 /// "" for 0, else which overlays are not drawn for `cases` cases without histories, and why.
 std::string missing_histories_note(std::size_t cases);
 
