@@ -1,6 +1,6 @@
 # libFuzzer targets (configure with -DSHIPMAN_FUZZ=ON -DSHIPMAN_SANITIZE=ON
 # -DCMAKE_CXX_COMPILER=clang++; fuzz/run.sh does it all).
-foreach(target fuzz_ship_file fuzz_study_file fuzz_study_overrides)
+foreach(target fuzz_ship_file fuzz_study_file fuzz_study_overrides fuzz_merge)
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE shipman::engine tomlplusplus::tomlplusplus shipman_warnings)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)

@@ -4,7 +4,9 @@
 # bad-input cases, with a dictionary of TOML syntax and key names (fuzz/toml.dict) or of
 # the command-line options (fuzz/cli.dict). Targets: the ship-file loader, the study-file
 # loader, one case's study overrides, the options of predict/imo/check (main() itself;
-# exit 70 aborts). A crash, sanitizer report, uncaught exception or timeout fails.
+# exit 70 aborts), and a shard's study.json as `shipman merge` reads it (seeds: real
+# `shipman study --shard` outputs in fuzz/seeds/merge/; dictionary fuzz/json.dict). A
+# crash, sanitizer report, uncaught exception or timeout fails.
 # Needs: apt-get install clang libclang-rt-14-dev
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -12,11 +14,13 @@ BUILD_DIR=${BUILD_DIR:-build-fuzz}
 SECONDS_PER_TARGET=${FUZZ_SECONDS:-60}
 cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
       -DSHIPMAN_FUZZ=ON -DSHIPMAN_SANITIZE=ON -DSHIPMAN_BUILD_TESTS=OFF >/dev/null
-cmake --build "$BUILD_DIR" --parallel --target fuzz_ship_file fuzz_study_file fuzz_study_overrides fuzz_cli_options
+cmake --build "$BUILD_DIR" --parallel --target fuzz_ship_file fuzz_study_file fuzz_study_overrides fuzz_cli_options \
+    fuzz_merge
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 export ASAN_OPTIONS=detect_leaks=1
 mkdir -p "$BUILD_DIR/corpus/ship_file" "$BUILD_DIR/corpus/study_file" "$BUILD_DIR/corpus/study_overrides" \
-         "$BUILD_DIR/corpus/cli_options"
+         "$BUILD_DIR/corpus/cli_options" "$BUILD_DIR/corpus/merge"
+cp fuzz/seeds/merge/*.json "$BUILD_DIR/corpus/merge"/
 cp data/ships/*.toml tests/cli/bad/*.toml "$BUILD_DIR/corpus/ship_file"/
 for f in examples/*/study.toml tests/study/bad/*.toml tests/study/*.toml; do
   cp "$f" "$BUILD_DIR/corpus/study_file/$(echo "$f" | tr / _)"
@@ -34,9 +38,10 @@ for args in '--no-spiral' $'--zigzag\n20/20/port/600\n--no-imo' $'--classic\n--s
   printf '%s' "$args" >"$BUILD_DIR/corpus/cli_options/seed$((i += 1))"
 done
 fail=0
-for target in ship_file study_file study_overrides cli_options; do
+for target in ship_file study_file study_overrides cli_options merge; do
   dict=fuzz/toml.dict
   [ "$target" = cli_options ] && dict=fuzz/cli.dict
+  [ "$target" = merge ] && dict=fuzz/json.dict
   log="$BUILD_DIR/fuzz_$target.log"
   status=0
   "$BUILD_DIR/fuzz/fuzz_$target" "$BUILD_DIR/corpus/$target" -max_total_time="$SECONDS_PER_TARGET" -timeout=30 \
