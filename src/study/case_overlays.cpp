@@ -204,11 +204,12 @@ CaseOverlay case_overlay_from_results_json(const ordered_json& j, DisplayUnits d
 std::size_t read_case_overlays(StudyResults& results, const std::filesystem::path& dir, std::uintmax_t* budget) {
   if (results.total_cases > results.overlay_limit) return 0;
   std::size_t without = 0;
+  const std::filesystem::path root = study_shards::resolved_directory(dir);
   for (CaseResult& c : results.cases) {
     if (c.results_file.empty() || c.status == "invalid") continue;
     // Only a regular file inside the shard, of bounded size and depth (docs/bad-input.md).
     const std::filesystem::path path =
-        study_shards::checked_file(dir, c.results_file, fmt::format("study.json (case {} \"{}\")", c.index, c.name));
+        study_shards::checked_file(dir, c.results_file, fmt::format("study.json (case {} \"{}\")", c.index, c.name), &root);
     const std::string text = study_shards::read_bounded(path, study_shards::kMaxResultsJsonBytes);
     // The overlays are kept for the plots (about the text's size): bounded over the merge.
     if (budget && text.size() > *budget)

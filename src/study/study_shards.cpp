@@ -31,17 +31,37 @@ fs::path resolved(const fs::path& p) {
   return ec ? fs::absolute(p).lexically_normal() : out;
 }
 
+/// The common case, cheaply (three lstat for a case's results.json, not a resolution of
+/// every component of the path): no component of `relative` is ".", ".." or a symlink,
+/// and the file is a regular file, so dir / relative lies inside dir.
+bool plainly_inside(const fs::path& dir, const fs::path& relative) {
+  fs::path at = dir;
+  fs::file_status st;
+  for (const auto& part : relative) {
+    if (part.empty() || part == "." || part == "..") return false;
+    at /= part;
+    std::error_code ec;
+    st = fs::symlink_status(at, ec);
+    if (ec || !fs::exists(st) || fs::is_symlink(st)) return false;
+  }
+  return fs::is_regular_file(st);
+}
+
 }  // namespace
 
 namespace study_shards {
 
-fs::path checked_file(const fs::path& dir, const fs::path& relative, const std::string& named_by) {
+fs::path resolved_directory(const fs::path& dir) { return resolved(dir); }
+
+fs::path checked_file(const fs::path& dir, const fs::path& relative, const std::string& named_by,
+                      const fs::path* root_given) {
   const fs::path path = dir / relative;
   auto bad = [&](const std::string& why) { return InputError({{path.string(), 0, "", why}}); };
   if (relative.is_absolute() || relative.empty())
     throw bad(fmt::format("{}: an absolute or empty path; merge reads only files inside the shard directory {}", named_by,
                           dir.string()));
-  const fs::path root = resolved(dir), target = resolved(path);
+  if (plainly_inside(dir, relative)) return path;
+  const fs::path root = root_given ? *root_given : resolved(dir), target = resolved(path);
   if (!inside(root, target))
     throw bad(fmt::format("{} names a file outside the shard directory {} (it resolves to {}); merge reads only files "
                           "inside the shard directories",
@@ -112,9 +132,11 @@ StudyResults read_study_shard(const fs::path& dir) {
   const fs::path path = study_shards::checked_file(dir, "study.json", "the shard directory (is it the output of `shipman study`?)");
   StudyResults shard = parse_study_json(study_shards::read_bounded(path, study_shards::kMaxStudyJsonBytes), path.string());
   // Every file the merged study.json will name is there, inside the shard.
+  const fs::path root = study_shards::resolved_directory(dir);
   for (const CaseResult& c : shard.cases)
     if (!c.results_file.empty())
-      (void)study_shards::checked_file(dir, c.results_file, fmt::format("{} (case {} \"{}\")", path.string(), c.index, c.name));
+      (void)study_shards::checked_file(dir, c.results_file, fmt::format("{} (case {} \"{}\")", path.string(), c.index, c.name),
+                                       &root);
   return shard;
 }
 

@@ -15,9 +15,12 @@ constexpr int kMaxJsonDepth = 64;
 
 /// `relative` inside the shard directory `dir`, checked: resolved through every symlink it
 /// lies inside `dir` resolved, and is a regular file. Returns the path to open (dir /
-/// relative). Throws InputError naming that path, the shard directory and the case.
+/// relative). `root`: resolved_directory(dir), when the caller has it already. Throws
+/// InputError naming that path, the shard directory and the case.
 std::filesystem::path checked_file(const std::filesystem::path& dir, const std::filesystem::path& relative,
-                                   const std::string& named_by);
+                                   const std::string& named_by, const std::filesystem::path* root = nullptr);
+/// `dir` absolute, through every symlink (the `root` of checked_file).
+std::filesystem::path resolved_directory(const std::filesystem::path& dir);
 
 /// The bytes of `path` (a checked_file), at most `limit`. Throws InputError naming it.
 std::string read_bounded(const std::filesystem::path& path, std::uintmax_t limit);
