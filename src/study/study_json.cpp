@@ -169,9 +169,10 @@ std::string identity_problem(const StudyResults& r, const CaseResult& c) {
                          case_role_name(role), c.name, case_role_name(c.role));
     return "";
   }
-  const bool base = r.kind == "base";
-  if (base != (c.role == CaseRole::Base) || c.role == CaseRole::Nominal || c.role == CaseRole::Sample ||
-      (base && c.name != "base"))
+  // Without Monte-Carlo: the one case "base", a grid's points, or named cases (with a
+  // grid: "NAME: POINT"), study_file.cpp's study_points.
+  const CaseRole role = r.kind == "base" ? CaseRole::Base : r.kind == "grid" ? CaseRole::Grid : CaseRole::Named;
+  if (c.role != role || (role == CaseRole::Base && c.name != "base"))
     return fmt::format("a study of kind \"{}\" has no case of role {} named \"{}\"", r.kind, case_role_name(c.role), c.name);
   return "";
 }

@@ -110,6 +110,17 @@ TEST(MergeShards, NamesAndRolesOtherThanTheStudysCaseAreRefused) {
       << m;
   m = forged([](ordered_json& c) { c["role"] = "nominal"; });
   EXPECT_NE(m.find("found \"sample 1\" of role nominal"), std::string::npos) << m;
+  ordered_json j = study_json(shard(1));
+  j["kind"] = "grid";
+  for (auto& c : j["cases"]) c["role"] = "case";
+  EXPECT_NE(read_problem(j).find("cases[0]: not a shipman study.json: a study of kind \"grid\" has no case of role case named "
+                                 "\"sample 1\""),
+            std::string::npos)
+      << read_problem(j);
+  for (auto& c : j["cases"]) c["role"] = "grid";
+  EXPECT_EQ(read_problem(j), "");
+  j["kind"] = "base";
+  EXPECT_NE(read_problem(j).find("a study of kind \"base\" has no case of role grid"), std::string::npos) << read_problem(j);
   m = forged([](ordered_json& c) { c["role"] = "admin"; });
   EXPECT_NE(m.find("unknown case role \"admin\""), std::string::npos) << m;
   m = forged([](ordered_json& c) { c["status"] = "pwned"; });
