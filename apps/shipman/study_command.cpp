@@ -234,10 +234,13 @@ StudyCommands::StudyCommands(CLI::App& app) {
       "as a single run, and report.html with its plots: the measures against the inputs, the\n"
       "Monte-Carlo histograms, and the overlays, read from each case's results.json in its shard\n"
       "(turning circles and zig-zags need the study's [output] histories = true; else stderr says\n"
-      "they are not drawn). Each case's results.json stays in DIR/cases/ (study.json names it).");
+      "they are not drawn). Each case's results.json stays in DIR/cases/ (study.json names it).\n"
+      "A shard is untrusted input: the merge reads only regular files inside each DIR (symlinks\n"
+      "resolved), of bounded size, and refuses case indices, names and files that are not the\n"
+      "study's (docs/bad-input.md, \"Shards and merge\"). OUT must lie outside every DIR.");
   merge_->add_option("dirs", merge_dirs_, "Output directories of the shards")->required()->check(CLI::ExistingDirectory);
   merge_->add_option("-o,--output", merge_output_,
-                     "Directory for the merged summary; replaced as a whole (not one of the DIRs)")->required();
+                     "Directory for the merged summary; replaced as a whole (outside every DIR)")->required();
   merge_->add_option("--plots", plots_, "Plot formats, comma-separated: svg,png,pdf (default: all three)");
   merge_->add_flag("--no-plots", no_plots_, "Do not draw plots");
   merge_->add_flag("-q,--quiet", quiet_, "Do not list the files written");
