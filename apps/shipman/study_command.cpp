@@ -234,10 +234,13 @@ StudyCommands::StudyCommands(CLI::App& app) {
       "as a single run, and report.html with its plots: the measures against the inputs, the\n"
       "Monte-Carlo histograms, and the overlays, read from each case's results.json in its shard\n"
       "(turning circles and zig-zags need the study's [output] histories = true; else stderr says\n"
-      "they are not drawn). Each case's results.json stays in DIR/cases/ (study.json names it).");
+      "they are not drawn). Each case's results.json stays in DIR/cases/ (study.json names it).\n"
+      "A shard is untrusted input: the merge reads only regular files inside each DIR (symlinks\n"
+      "resolved), of bounded size, and refuses case indices, names and files that are not the\n"
+      "study's (docs/bad-input.md, \"Shards and merge\"). OUT must lie outside every DIR.");
   merge_->add_option("dirs", merge_dirs_, "Output directories of the shards")->required()->check(CLI::ExistingDirectory);
   merge_->add_option("-o,--output", merge_output_,
-                     "Directory for the merged summary; replaced as a whole (not one of the DIRs)")->required();
+                     "Directory for the merged summary; replaced as a whole (outside every DIR)")->required();
   merge_->add_option("--plots", plots_, "Plot formats, comma-separated: svg,png,pdf (default: all three)");
   merge_->add_flag("--no-plots", no_plots_, "Do not draw plots");
   merge_->add_flag("-q,--quiet", quiet_, "Do not list the files written");
@@ -335,21 +338,18 @@ int StudyCommands::run_merge() const {
   const std::vector<std::string> formats = no_plots_ ? std::vector<std::string>{}
                                            : plots_.empty() ? std::vector<std::string>{"svg", "png", "pdf"}
                                                             : split_formats(plots_);
+  // OUT is replaced whole: never a shard directory, inside one (N11) or holding one.
+  check_merge_output(merge_dirs_, merge_output_);
   std::vector<std::pair<std::string, StudyResults>> shards;
   std::size_t without_histories = 0;  // said once, for all the shards
+  // The overlays keep what they read of the cases' results.json: half the memory limit.
+  std::uintmax_t overlay_bytes = static_cast<std::uintmax_t>(memory_limit_bytes() / 2);
   for (const auto& dir : merge_dirs_) {
+    // A shard is untrusted input: only files inside DIR, bounded (docs/bad-input.md).
+    StudyResults shard = read_study_shard(dir);
     const std::string path = (std::filesystem::path(dir) / "study.json").string();
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError({{path, 0, "", "cannot open (is this the output directory of `shipman study`?)"}});
-    nlohmann::ordered_json j;
-    try {
-      j = nlohmann::ordered_json::parse(in);
-    } catch (const nlohmann::json::exception& e) {
-      throw InputError({{path, 0, "", std::string("not valid JSON: ") + e.what()}});
-    }
-    StudyResults shard = study_results_from_json(j, path);
     // The overlays are drawn from each case's results.json, as a single run draws them.
-    if (!formats.empty()) without_histories += read_case_overlays(shard, dir);
+    if (!formats.empty()) without_histories += read_case_overlays(shard, dir, &overlay_bytes);
     // Each case's results.json stays in its shard: name it relative to the merged output.
     std::error_code ec;
     const auto to_shard = std::filesystem::proximate(std::filesystem::absolute(dir), std::filesystem::absolute(merge_output_), ec);
@@ -359,12 +359,6 @@ int StudyCommands::run_merge() const {
     shards.emplace_back(path, std::move(shard));
   }
   const StudyResults merged = merge_study_results(shards);
-  std::error_code ec;
-  for (const auto& dir : merge_dirs_)
-    if (std::filesystem::equivalent(dir, merge_output_, ec))
-      throw OutputError(fmt::format("cannot write {}: it is one of the shard directories being merged; the merged set "
-                                    "replaces its output directory whole, so give another one",
-                                    merge_output_));
   OutputDirectory out(merge_output_, "merge");  // one set, replacing OUT whole (docs/faults.md)
   std::vector<std::filesystem::path> written;
   StudyPlots plots = staged(out, [&] {

@@ -9,6 +9,7 @@
 #include "shipman/core/units.hpp"
 #include "shipman/io/names.hpp"
 #include "shipman/study/results.hpp"
+#include "study_shards.hpp"
 
 namespace shipman {
 namespace {
@@ -200,17 +201,28 @@ CaseOverlay case_overlay_from_results_json(const ordered_json& j, DisplayUnits d
   return out;
 }
 
-std::size_t read_case_overlays(StudyResults& results, const std::filesystem::path& dir) {
+std::size_t read_case_overlays(StudyResults& results, const std::filesystem::path& dir, std::uintmax_t* budget) {
   if (results.total_cases > results.overlay_limit) return 0;
   std::size_t without = 0;
+  const std::filesystem::path root = study_shards::resolved_directory(dir);
   for (CaseResult& c : results.cases) {
     if (c.results_file.empty() || c.status == "invalid") continue;
-    const std::filesystem::path path = dir / c.results_file;
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError({{path.string(), 0, "", "cannot open (study.json names it: the shard's cases/ must stay beside it)"}});
+    // Only a regular file inside the shard, of bounded size and depth (docs/bad-input.md).
+    const std::filesystem::path path =
+        study_shards::checked_file(dir, c.results_file, fmt::format("study.json (case {} \"{}\")", c.index, c.name), &root);
+    const std::string text = study_shards::read_bounded(path, study_shards::kMaxResultsJsonBytes);
+    // The overlays are kept for the plots (about the text's size): bounded over the merge.
+    if (budget && text.size() > *budget)
+      throw InputError({{path.string(), 0, "",
+                         fmt::format("the overlays of case {} \"{}\" would take the cases' results.json read for the "
+                                     "plots past the bound of this merge (half SHIPMAN_MEMORY_LIMIT_GB); draw fewer "
+                                     "overlays ([output] overlay_limit) or merge with --no-plots",
+                                     c.index, c.name)}});
+    if (budget) *budget -= text.size();
+    study_shards::check_json_depth(text, path.string());
     ordered_json j;
     try {
-      j = ordered_json::parse(in);
+      j = ordered_json::parse(text);
     } catch (const nlohmann::json::exception& e) {
       throw InputError({{path.string(), 0, "", std::string("not valid JSON: ") + e.what()}});
     }
