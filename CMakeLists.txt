@@ -115,12 +115,14 @@ set(SHIPMAN_ENGINE_SOURCES
   src/io/ship_overrides.cpp
   src/io/option_values.cpp
   src/io/results_json.cpp
+  src/io/mmg_json.cpp
   src/io/toml_text.cpp
   src/io/toml_reader.cpp
   src/io/history_csv.cpp
   src/io/crash_stop_history.cpp
   src/report/report_document.cpp
   src/report/report_sections.cpp
+  src/report/mmg_pages.cpp
   src/report/text_report.cpp
   src/report/text_report_ship.cpp
   src/report/text_report_maneuvers.cpp
@@ -166,6 +168,7 @@ set(SHIPMAN_PLOTS_SOURCES
   src/report/html_page.cpp
   src/report/report_document_html.cpp
   src/report/html_sections_ship.cpp
+  src/report/mmg_html.cpp
   src/report/html_sections_maneuvers.cpp
   src/report/html_sections_stopping.cpp
   src/report/html_report.cpp

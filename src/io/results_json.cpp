@@ -1,5 +1,7 @@
 #include "shipman/io/results_json.hpp"
 
+#include "io/hull_json.hpp"
+
 #include <cmath>
 #include <utility>
 #include <vector>
@@ -7,7 +9,6 @@
 #include "shipman/core/units.hpp"
 #include "shipman/io/crash_stop_history.hpp"
 #include "shipman/io/history_csv.hpp"
-#include "shipman/io/mmg_parameter_list.hpp"
 #include "shipman/io/names.hpp"
 #include "shipman/model/hull_model.hpp"
 
@@ -16,24 +17,7 @@ namespace {
 
 using nlohmann::ordered_json;
 using units::deg;
-
-ordered_json number(double v) {
-  if (!std::isfinite(v)) return nullptr;
-  return v == 0 ? 0.0 : v;  // no -0
-}
-/// An angle that was given in whole or decimal degrees: 15, not 14.999999999999998.
-ordered_json given_degrees(double radians) { return number(std::round(deg(radians) * 1e9) / 1e9); }
-ordered_json number(const std::optional<double>& v, double scale = 1.0) {
-  return v ? number(*v * scale) : ordered_json(nullptr);
-}
-ordered_json degrees(const std::optional<double>& v) {
-  return v ? number(deg(*v)) : ordered_json(nullptr);
-}
-ordered_json numbers(const std::vector<double>& v, double scale = 1.0) {
-  ordered_json a = ordered_json::array();
-  for (double x : v) a.push_back(number(x * scale));
-  return a;
-}
+using namespace results_json_detail;
 
 /// The run's outcome, as the maneuver decided it (maneuver/simulator.hpp, Outcome).
 ordered_json run_status(const RunResult& r) {
@@ -50,41 +34,6 @@ ordered_json zigzag_json_head(const ZigzagResult& z) {
   o["heading_deg"] = given_degrees(z.run.spec.heading);
   o["first_rudder_deg"] = given_degrees(z.run.spec.first_side * z.run.spec.rudder);
   o["overshoots_deg"] = numbers(z.measures.overshoots, 1.0 / units::kDegree);
-  return o;
-}
-
-/// The MMG parameters as used, in the ship file's tables and keys, each with its unit
-/// suffix (docs/results.md section 3.3a); K_T as the array [k0, k1, k2].
-ordered_json mmg_json(const MmgModel& model) {
-  ordered_json o;
-  for (const MmgParameterRow& r : mmg_parameter_rows(model.parameters(), model.revolutions())) {
-    ordered_json& table = r.table == "mmg" ? o : o[std::string(r.table.substr(4))];
-    const std::string key = std::string(r.key) + std::string(r.json_suffix);
-    if (r.key == "K_T") {
-      if (!table.contains(key)) table[key] = ordered_json::array();
-      table[key].push_back(number(r.value));
-    } else {
-      table[key] = number(r.value);
-    }
-    if (r.key == "n_P") table["n_P_solved"] = !model.parameters().propeller.revolutions.has_value();
-  }
-  return o;
-}
-
-ordered_json self_propulsion_json(const MmgModel& model) {
-  const MmgSelfPropulsion s = model.self_propulsion();
-  ordered_json o;
-  o["speed_m_s"] = number(model.approach_speed());
-  o["revolutions_rev_s"] = number(s.revolutions);
-  o["revolutions_rpm"] = number(s.revolutions * 60);
-  o["solved"] = s.solved;
-  o["J_P"] = number(s.advance);
-  o["K_T"] = number(s.kt);
-  o["wake_1_minus_w_P0"] = number(s.wake);
-  o["thrust_N"] = number(s.thrust);
-  o["net_thrust_N"] = number((1 - model.parameters().propeller.thrust_deduction) * s.thrust);
-  o["resistance_N"] = number(s.resistance);
-  o["surge_force_N"] = number(s.surge_force);
   return o;
 }
 
@@ -371,29 +320,6 @@ ordered_json options_json(const Prediction& p) {
   return o;
 }
 
-/// How the model is made (docs/ship-file.md: [model], [propulsion], [rudder]; docs/results.md),
-/// one overload per model, each writing the same keys in the same order.
-void model_json(ordered_json& s, const Prediction& p, const AbkowitzModel& model) {
-  const AbkowitzData& a = *p.ship.model_as<AbkowitzData>();
-  s["rigid_body"] = name_of(a.rigid_body.terms);
-  s["surge_force"] = a.propulsion ? "fit" : a.forms.thrust_polynomial ? "thrust_polynomial" : "given";
-  s["rudder_inflow"] = a.forms.slipstream ? "slipstream" : "ship";
-  s["approach_revolutions_rev_s"] = p.xfit                      ? number(p.xfit->n0)
-                                    : a.forms.thrust_polynomial ? number(model.approach_revolutions())
-                                                                : ordered_json(nullptr);
-  s["model"] = AbkowitzData::kType;
-  s["coefficients_kind"] = "model";
-}
-/// An MMG ship carries its rigid body apart and its own propeller and rudder.
-void model_json(ordered_json& s, const Prediction&, const MmgModel& model) {
-  s["rigid_body"] = "separate";
-  s["surge_force"] = "mmg";
-  s["rudder_inflow"] = "mmg";
-  s["approach_revolutions_rev_s"] = number(model.approach_revolutions());
-  s["model"] = MmgParameters::kType;
-  s["coefficients_kind"] = "linear_derivatives";
-}
-
 ordered_json ship_json(const Prediction& p, const HullModel& hull) {
   ordered_json s;
   s["length_between_perpendiculars_m"] = number(p.ship.particulars.length_between_perpendiculars);
@@ -403,7 +329,7 @@ ordered_json ship_json(const Prediction& p, const HullModel& hull) {
   s["rudder_rate_deg_s"] = given_degrees(p.ship.steering.rate);
   s["rudder_time_lag_s"] = number(p.ship.steering.time_lag);
   s["max_rudder_deg"] = given_degrees(p.ship.steering.max_angle);
-  hull.visit([&](const auto& model) { model_json(s, p, model); });
+  hull.visit([&](const auto& model) { results_json_detail::model_json(s, p, model); });
   return s;
 }
 
@@ -439,19 +365,9 @@ ordered_json xfit_json(const XFitResult& x) {
 /// The coefficients as used; for an MMG ship, which has no expansion, its linear
 /// derivatives on the approach course, those the stability is computed from
 /// (ship.coefficients_kind = "linear_derivatives").
-void coefficients_json(ordered_json& c, const Prediction& p, const AbkowitzModel&) {
-  for (const auto& column : p.coefficients.report_columns())
-    for (const Monomial& m : column) c[monomial_name(m)] = number(p.coefficients.get(m));
-}
-void coefficients_json(ordered_json& c, const Prediction&, const MmgModel& model) {
-  using enum Coef;
-  const Coefficients d = model.linear_derivatives();
-  for (const Coef k : {XUDOT, XU, YVDOT, YRDOT, YV, YR, YD, NVDOT, NRDOT, NV, NR, ND})
-    c[monomial_name(monomial_of(k))] = number(d[k]);
-}
 ordered_json coefficients_json(const Prediction& p, const HullModel& hull) {
   ordered_json c;
-  hull.visit([&](const auto& model) { coefficients_json(c, p, model); });
+  hull.visit([&](const auto& model) { results_json_detail::coefficients_json(c, p, model); });
   return c;
 }
 
@@ -483,7 +399,6 @@ void pull_outs_json(ordered_json& j, const Prediction& p) {
 
 ordered_json results_json(const Prediction& p) {
   const HullModel hull = prediction_model(p);
-  const MmgModel* mmg = hull.get_if<MmgModel>();
   ordered_json j;
   j["shipman_results_version"] = 1;
   j["provenance"] = provenance_json(p);
@@ -492,8 +407,7 @@ ordered_json results_json(const Prediction& p) {
   j["options"] = options_json(p);
   j["ship"] = ship_json(p, hull);
   j["xfit"] = p.xfit ? xfit_json(*p.xfit) : ordered_json(nullptr);
-  j["mmg"] = mmg ? mmg_json(*mmg) : ordered_json(nullptr);
-  j["self_propulsion"] = mmg ? self_propulsion_json(*mmg) : ordered_json(nullptr);
+  hull.visit([&](const auto& model) { results_json_detail::model_objects(j, model); });
   j["coefficients"] = coefficients_json(p, hull);
   j["stability"] = stability_json(p.stability);
   ordered_json rows = ordered_json::array();
@@ -520,5 +434,33 @@ ordered_json results_json(const Prediction& p) {
   j["warnings"] = p.warnings;
   return j;
 }
+
+namespace results_json_detail {
+
+// The Abkowitz model's part of results.json, beside the 1965 objects (io/hull_json.hpp).
+/// How the model is made (docs/ship-file.md: [model], [propulsion], [rudder]; docs/results.md),
+/// one overload per model, each writing the same keys in the same order.
+void model_json(ordered_json& s, const Prediction& p, const AbkowitzModel& model) {
+  const AbkowitzData& a = *p.ship.model_as<AbkowitzData>();
+  s["rigid_body"] = name_of(a.rigid_body.terms);
+  s["surge_force"] = a.propulsion ? "fit" : a.forms.thrust_polynomial ? "thrust_polynomial" : "given";
+  s["rudder_inflow"] = a.forms.slipstream ? "slipstream" : "ship";
+  s["approach_revolutions_rev_s"] = p.xfit                      ? number(p.xfit->n0)
+                                    : a.forms.thrust_polynomial ? number(model.approach_revolutions())
+                                                                : ordered_json(nullptr);
+  s["model"] = AbkowitzData::kType;
+  s["coefficients_kind"] = "model";
+}
+// An Abkowitz ship has no object of its own beside "ship" and "coefficients".
+void model_objects(ordered_json& j, const AbkowitzModel&) {
+  j["mmg"] = nullptr;
+  j["self_propulsion"] = nullptr;
+}
+
+void coefficients_json(ordered_json& c, const Prediction& p, const AbkowitzModel&) {
+  for (const auto& column : p.coefficients.report_columns())
+    for (const Monomial& m : column) c[monomial_name(m)] = number(p.coefficients.get(m));
+}
+}  // namespace results_json_detail
 
 }  // namespace shipman

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "report/hull_pages.hpp"
 #include "report/distance_decimals.hpp"
 #include "report/html_sections.hpp"
 #include "report/report_sections.hpp"

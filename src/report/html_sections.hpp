@@ -29,13 +29,6 @@ struct HtmlReport {
 // The ship and its model (html_sections_ship.cpp).
 void xfit_section(HtmlReport& r);
 void coefficients_section(HtmlReport& r, const HullModel& hull);
-// What a hull model adds to report.html, one overload per model (html_sections_ship.cpp):
-// its entries of the contents after the X fit's and its sections after page 2 (an MMG ship's
-// self-propulsion point).
-void model_contents(std::vector<std::pair<std::string, std::string>>& contents, const AbkowitzModel& model);
-void model_contents(std::vector<std::pair<std::string, std::string>>& contents, const MmgModel& model);
-void model_sections(HtmlReport& r, const AbkowitzModel& model);
-void model_sections(HtmlReport& r, const MmgModel& model);
 
 // The maneuvers (html_sections_maneuvers.cpp).
 void turning_section(HtmlReport& r);

@@ -2,6 +2,8 @@
 // The sections report.txt and report.html share, built once from a Prediction as
 // labelled quantities (report/report_document.hpp); private to the report layer.
 
+#include <cmath>
+#include <string>
 #include <vector>
 
 #include "report/report_document.hpp"
@@ -17,11 +19,7 @@ struct HullRows {
   std::vector<Line> notes;
 };
 
-/// The particulars of an Abkowitz ship as the 1965 page 1 lists them.
-HullRows hull_rows(const Prediction& p, const AbkowitzModel& model);
-/// The particulars of an MMG ship (docs/mmg.md): the paper's symbols.
-HullRows hull_rows(const Prediction& p, const MmgModel& mmg);
-/// The rows of the ship's hull model: the one place that chooses between the two above.
+/// The rows of the ship's hull model: its model's hull_rows (report/hull_pages.hpp).
 HullRows hull_rows(const Prediction& p, const HullModel& hull);
 
 /// The steering gear (docs/ship-file.md, [steering]): rudder rate, time lag, maximum angle.
@@ -35,8 +33,35 @@ Line integration_line(const Prediction& p);
 /// integration, the model's notes and the warnings.
 Section ship_data_section(const Prediction& p, HullRows hull);
 
-/// Page 2 of an MMG ship: the self-propulsion point, the straight course at U0 with the
-/// constant revolutions (Yasukawa & Yoshimura 2015, eqs. 8-15; docs/mmg.md).
-Section self_propulsion_section(const Prediction& p, const MmgModel& mmg);
+// What the sections of the hull models' own files share.
+/// The display units of the ship file as quantity units, in both outputs' spellings.
+struct ShownUnits {
+  const DisplayUnitSet& set;
+  explicit ShownUnits(const Prediction& p) : set(display_units(p.ship.display)) {}
+  QuantityUnit length() const { return {set.length.si, std::string(set.length.report_name), std::string(set.length.name)}; }
+  QuantityUnit area() const {
+    return {set.length.si * set.length.si, std::string(set.length.report_name) + "**2",
+            std::string(set.length.name) + "²"};
+  }
+  QuantityUnit volume() const {
+    return {std::pow(set.length.si, 3), std::string(set.length.report_name) + "**3", std::string(set.length.name) + "³"};
+  }
+  QuantityUnit mass() const {
+    return {set.displacement.si, std::string(set.displacement.report_name), std::string(set.displacement.name)};
+  }
+};
+
+inline const QuantityUnit kNumber{1.0, "", ""};
+inline const QuantityUnit kNewton{1.0, "N", "N"};
+
+inline Quantity text_only(Quantity q) {
+  q.target = Target::Text;
+  return q;
+}
+inline Quantity html_only(Quantity q) {
+  q.target = Target::Html;
+  return q;
+}
+
 
 }  // namespace shipman::report

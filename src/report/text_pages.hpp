@@ -77,10 +77,7 @@ std::string upper(std::string s);
 
 // Page 2 (text_report_ship.cpp).
 void xfit_page(TextReport& r);
-// The pages a hull model adds after page 2, one overload per model (text_report_ship.cpp): an
-// Abkowitz ship's thrust polynomial, an MMG ship's self-propulsion point.
-void model_pages(TextReport& r, const AbkowitzModel& model);
-void model_pages(TextReport& r, const MmgModel& model);
+void thrust_polynomial_page(TextReport& r, const AbkowitzModel& model);
 // Page 3: the model's coefficients or parameters, then the stability roots (text_report_ship.cpp).
 void coefficients_page(TextReport& r, const HullModel& hull);
 

@@ -7,6 +7,7 @@
 #include <cctype>
 #include <fmt/format.h>
 
+#include "report/hull_pages.hpp"
 #include "report/distance_decimals.hpp"
 #include "report/report_sections.hpp"
 #include "report/text_pages.hpp"

@@ -5,10 +5,8 @@
 #include <cmath>
 #include <fmt/format.h>
 
-#include "report/report_sections.hpp"
-#include "report/text_pages.hpp"
+#include "report/hull_pages.hpp"
 #include "shipman/core/units.hpp"
-#include "shipman/io/mmg_parameter_list.hpp"
 #include "shipman/io/names.hpp"
 #include "shipman/model/abkowitz.hpp"
 #include "shipman/propulsion/thrust_polynomial.hpp"
@@ -25,44 +23,6 @@ std::string plant_sentence(const PowerPlant& plant) {
                                                   : "";
   return fmt::format("{}PROPELLER TORQUE VARY PROPORTIONAL TO REVOLUTIONS IN {:.3f} POWER DURING MANEUVRE",
                      kind, plant.torque_exponent);
-}
-
-/// Page 3 of an MMG ship: its parameters in four columns by group, the paper's symbols,
-/// and how they are made non-dimensional.
-void mmg_parameter_lines(Pages& pages, const MmgModel& model) {
-  const std::vector<MmgParameterRow> rows = mmg_parameter_rows(model.parameters(), model.revolutions());
-  using enum MmgParameterGroup;
-  const MmgParameterGroup groups[] = {AddedMass, Hull, Propeller, Rudder};
-  std::vector<std::vector<std::string>> columns;
-  std::string heading;
-  for (const MmgParameterGroup g : groups) {
-    heading += fmt::format("{:<26}", mmg_group_name(g));
-    auto& column = columns.emplace_back();
-    for (const MmgParameterRow& r : rows)
-      if (r.group == g)
-        column.push_back(fmt::format("{:<9}{:>10} {:<6}", r.symbol, fmt::format("{:.6g}", r.value), r.unit));
-  }
-  while (!heading.empty() && heading.back() == ' ') heading.pop_back();
-  pages.line(heading);
-  std::size_t n = 0;
-  for (const auto& c : columns) n = std::max(n, c.size());
-  for (std::size_t i = 0; i < n; ++i) {
-    std::string line;
-    for (const auto& c : columns) line += fmt::format("{:<26}", i < c.size() ? c[i] : "");
-    while (!line.empty() && line.back() == ' ') line.pop_back();
-    pages.line(line);
-  }
-  pages.line("");
-  pages.line("(C_2+, GAMMA_R+: FOR BETA_P, BETA_R > 0; C_2-, GAMMA_R-: FOR < 0. K_T = K_0 + K_1 J_P + K_2 J_P**2.");
-  pages.line(" N_P: THE REVOLUTIONS USED. DIMENSIONAL VALUES IN SI; THE PRIMED ONES NON-DIMENSIONAL, AS BELOW)");
-  pages.line("");
-  pages.line("NON-DIMENSIONALIZED AS IN YASUKAWA & YOSHIMURA 2015 (EQS. 7, 8), U = SQRT(U**2+V_M**2) THE TOTAL SPEED");
-  pages.line("  X'_H, Y'_H          X_H, Y_H / (1/2 RHO L D U**2)");
-  pages.line("  N'_H                N_H / (1/2 RHO L**2 D U**2)");
-  pages.line("  V'_M, R'            V_M / U, R L / U (V_M THE SWAY VELOCITY AT MIDSHIP)");
-  pages.line("  M'_X, M'_Y          M_X, M_Y / (1/2 RHO L**2 D)");
-  pages.line("  J'_Z                J_Z / (1/2 RHO L**4 D)");
-  pages.line("  X'_P, X'_R, X'_H, L'_R   X_P, X_R, X_H, L_R / L (FROM MIDSHIP, POSITIVE FORWARD)");
 }
 
 /// The coefficients of the three equations in columns (1965 identifiers, in 1e-5), then
@@ -104,18 +64,6 @@ void abkowitz_coefficient_lines(const Prediction& p, const Printing& pr, Pages& 
 
 /// The stability roots and criterion, the linear derivatives they come from when those
 /// are not the table's, the slope of the r-delta curve and the neutral rudder angle.
-/// Whose linear derivatives the roots are when they are not the coefficient table's, one
-/// overload per model (docs/model.md section 7): none for the 1965 form.
-std::string linear_derivative_source(const Prediction& p, const AbkowitzModel& model) {
-  if (p.ship.model_as<AbkowitzData>()->rigid_body.terms != RigidBodyTerms::Separate && !model.forms().any()) return "";
-  return fmt::format("  FROM THE MODEL'S LINEAR DERIVATIVES (RIGID BODY{} INCLUDED):",
-                     model.forms().any() ? ", RUDDER RACE AND PROPULSION" : "");
-}
-std::string linear_derivative_source(const Prediction&, const MmgModel&) {
-  return "  FROM THE MMG MODEL'S LINEAR DERIVATIVES ON THE APPROACH COURSE (1965 IDENTIFIERS, OVER 1/2 RHO L**2 U**2;\n"
-         "  HULL, PROPELLER, RUDDER AND RIGID BODY INCLUDED):";
-}
-
 void stability_lines(const Prediction& p, Pages& pages, const HullModel& hull) {
   const Stability& s = p.stability;
   // An undefined value (results.json: null) prints as UNDEFINED, never inf or nan.
@@ -221,28 +169,25 @@ void thrust_polynomial_page(TextReport& r, const AbkowitzModel& model) {
   }
 }
 
-namespace {
-
-// Page 3's first part, one overload per model: its title and its input data.
 void coefficient_lines(TextReport& r, const AbkowitzModel&) {
   r.begin("COEFFICIENTS AND STABILITY ROOTS");
   r.pages.line("COEFFICIENTS (INPUT DATA) AND STABILITY ROOTS");
   r.pages.line("");
   abkowitz_coefficient_lines(r.p, r.pr, r.pages);
 }
-void coefficient_lines(TextReport& r, const MmgModel& model) {
-  r.begin("MMG PARAMETERS AND STABILITY ROOTS");
-  r.pages.line("MMG PARAMETERS (INPUT DATA) AND STABILITY ROOTS");
-  r.pages.line("");
-  mmg_parameter_lines(r.pages, model);
+
+/// Whose linear derivatives the roots are when they are not the coefficient table's, one
+/// overload per model (docs/model.md section 7): none for the 1965 form.
+std::string linear_derivative_source(const Prediction& p, const AbkowitzModel& model) {
+  if (p.ship.model_as<AbkowitzData>()->rigid_body.terms != RigidBodyTerms::Separate && !model.forms().any()) return "";
+  return fmt::format("  FROM THE MODEL'S LINEAR DERIVATIVES (RIGID BODY{} INCLUDED):",
+                     model.forms().any() ? ", RUDDER RACE AND PROPULSION" : "");
 }
 
-}  // namespace
 
 void model_pages(TextReport& r, const AbkowitzModel& model) {
   if (!r.p.xfit && thrust_polynomial_of(r.p.ship)) thrust_polynomial_page(r, model);
 }
-void model_pages(TextReport& r, const MmgModel& model) { r.section(report::self_propulsion_section(r.p, model)); }
 
 void coefficients_page(TextReport& r, const HullModel& hull) {
   hull.visit([&](const auto& model) { coefficient_lines(r, model); });
