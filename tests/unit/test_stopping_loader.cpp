@@ -128,7 +128,7 @@ TEST(StoppingLoader, Kvlcc2StopsInShipLengthsOfAVlcc) {
   const char* names[2] = {"kvlcc2-model.toml", "kvlcc2.toml"};
   for (int i = 0; i < 2; ++i) {
     const ShipFile f = parse_ship_file(text_of(names[i]), names[i]);
-    const HullModel hull = hull_model(f.ship, f.ship.model_as<AbkowitzData>()->coefficients);
+    const HullModel hull = hull_model(f.ship);
     State initial;
     initial.u = hull.approach_speed();
     const StoppingModel model(hull, *f.ship.stopping);
