@@ -2,24 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
-#include <tuple>
 #include <fmt/format.h>
 
 #include "shipman/core/units.hpp"
 #include "model/validation_detail.hpp"
 #include "shipman/model/force_terms.hpp"
-#include "shipman/model/slipstream.hpp"
-#include "shipman/propulsion/thrust_polynomial.hpp"
 
 namespace shipman {
-namespace {
 
-using validation_detail::deg_text;
-using validation_detail::indexed;
 using validation_detail::Problems;
 using validation_detail::positive;
-
-}  // namespace
 
 std::vector<InputProblem> validate(const ShipData& ship, const WrittenAs& w) {
   Problems P;

@@ -30,7 +30,7 @@ HullRows hull_rows(const Prediction& p, const AbkowitzModel& model);
 namespace text {
 void model_pages(TextReport& r, const AbkowitzModel& model);
 void coefficient_lines(TextReport& r, const AbkowitzModel& model);
-std::string linear_derivative_source(const Prediction& p, const AbkowitzModel& model);
+std::vector<std::string> linear_derivative_source(const Prediction& p, const AbkowitzModel& model);
 }  // namespace text
 namespace html {
 void model_contents(HtmlContents& contents, const AbkowitzModel& model);
@@ -46,7 +46,7 @@ HullRows hull_rows(const Prediction& p, const MmgModel& model);
 namespace text {
 void model_pages(TextReport& r, const MmgModel& model);
 void coefficient_lines(TextReport& r, const MmgModel& model);
-std::string linear_derivative_source(const Prediction& p, const MmgModel& model);
+std::vector<std::string> linear_derivative_source(const Prediction& p, const MmgModel& model);
 }  // namespace text
 namespace html {
 void model_contents(HtmlContents& contents, const MmgModel& model);

@@ -143,9 +143,9 @@ void coefficient_lines(TextReport& r, const MmgModel& model) {
   mmg_parameter_lines(r.pages, model);
 }
 
-std::string linear_derivative_source(const Prediction&, const MmgModel&) {
-  return "  FROM THE MMG MODEL'S LINEAR DERIVATIVES ON THE APPROACH COURSE (1965 IDENTIFIERS, OVER 1/2 RHO L**2 U**2;\n"
-         "  HULL, PROPELLER, RUDDER AND RIGID BODY INCLUDED):";
+std::vector<std::string> linear_derivative_source(const Prediction&, const MmgModel&) {
+  return {"  FROM THE MMG MODEL'S LINEAR DERIVATIVES ON THE APPROACH COURSE (1965 IDENTIFIERS, OVER 1/2 RHO L**2 U**2;",
+          "  HULL, PROPELLER, RUDDER AND RIGID BODY INCLUDED):"};
 }
 
 void model_pages(TextReport& r, const MmgModel& model) { r.section(report::self_propulsion_section(r.p, model)); }

@@ -81,14 +81,11 @@ void stability_lines(const Prediction& p, Pages& pages, const HullModel& hull) {
   pages.line(fmt::format("STABILITY CRITERION = {}  ({})", sci(s.C), s.C > 0 ? "STABLE" : "UNSTABLE"));
   // Hydrodynamic-only coefficients or the rudder and propulsion forms: the roots are those
   // of the model's linear derivatives, not of the table above (docs/model.md section 7).
-  if (const std::string source = hull.visit([&](const auto& m) { return linear_derivative_source(p, m); });
-      !source.empty()) {
+  const std::vector<std::string> source = hull.visit([&](const auto& m) { return linear_derivative_source(p, m); });
+  if (!source.empty()) {
     const Coefficients d = hull.linear_derivatives();
     using enum Coef;
-    for (std::size_t at = 0, end; at <= source.size(); at = end + 1) {
-      end = std::min(source.find('\n', at), source.size());
-      pages.line(source.substr(at, end - at));
-    }
+    for (const std::string& line : source) pages.line(line);
     pages.line(fmt::format("  YV = {}  YR = {}  YD = {}  NV = {}  NR = {}  ND = {}", e5(d[YV]), e5(d[YR]), e5(d[YD]),
                            e5(d[NV]), e5(d[NR]), e5(d[ND])));
   }
@@ -178,10 +175,10 @@ void coefficient_lines(TextReport& r, const AbkowitzModel&) {
 
 /// Whose linear derivatives the roots are when they are not the coefficient table's, one
 /// overload per model (docs/model.md section 7): none for the 1965 form.
-std::string linear_derivative_source(const Prediction& p, const AbkowitzModel& model) {
-  if (p.ship.model_as<AbkowitzData>()->rigid_body.terms != RigidBodyTerms::Separate && !model.forms().any()) return "";
-  return fmt::format("  FROM THE MODEL'S LINEAR DERIVATIVES (RIGID BODY{} INCLUDED):",
-                     model.forms().any() ? ", RUDDER RACE AND PROPULSION" : "");
+std::vector<std::string> linear_derivative_source(const Prediction& p, const AbkowitzModel& model) {
+  if (p.ship.model_as<AbkowitzData>()->rigid_body.terms != RigidBodyTerms::Separate && !model.forms().any()) return {};
+  return {fmt::format("  FROM THE MODEL'S LINEAR DERIVATIVES (RIGID BODY{} INCLUDED):",
+                      model.forms().any() ? ", RUDDER RACE AND PROPULSION" : "")};
 }
 
 
